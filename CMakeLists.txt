@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.25)
+project(rrr-sim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+option(RRR_WERROR "Treat warnings as errors" OFF)
+option(RRR_BUILD_TESTS "Build the Catch2 test suite" ON)
+
+# All dependencies come from Debian's packages (scripts/setup.sh installs them).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6.4 REQUIRED)
+find_package(NLopt 2.7 REQUIRED)
+find_package(yaml-cpp 0.7 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(RRR_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# The embedded default config is configs/paper.yaml itself, so the two can never differ.
+file(READ ${CMAKE_SOURCE_DIR}/configs/paper.yaml RRR_PAPER_YAML)
+configure_file(${CMAKE_SOURCE_DIR}/src/io/embedded_config.cpp.in
+               ${CMAKE_BINARY_DIR}/generated/embedded_config.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${CMAKE_SOURCE_DIR}/configs/paper.yaml)
+
+# One library per layer; dependencies flow one way: model -> control -> sim -> tuning -> io.
+add_library(rrr_model src/model/kinematics.cpp src/model/forward_kinematics.cpp
+                      src/model/dynamics.cpp)
+target_include_directories(rrr_model PUBLIC include)
+target_link_libraries(rrr_model PUBLIC Eigen3::Eigen)
+
+add_library(rrr_control src/control/trajectory.cpp src/control/reference.cpp
+                        src/control/fis.cpp src/control/controllers.cpp)
+target_link_libraries(rrr_control PUBLIC rrr_model)
+
+add_library(rrr_sim src/sim/simulator.cpp src/sim/integrators.cpp src/sim/metrics.cpp)
+target_link_libraries(rrr_sim PUBLIC rrr_control
+  PRIVATE SUNDIALS::arkode_shared SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+          SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
+          SUNDIALS::sunnonlinsolfixedpoint_shared)
+
+add_library(rrr_tuning src/tuning/level1.cpp)
+target_link_libraries(rrr_tuning PUBLIC rrr_sim NLopt::nlopt Threads::Threads)
+
+add_library(rrr_io src/io/config.cpp src/io/config_writer.cpp src/io/factory.cpp
+                   src/io/csv.cpp src/io/results.cpp src/io/fis_export.cpp src/io/runner.cpp
+                   ${CMAKE_BINARY_DIR}/generated/embedded_config.cpp)
+target_link_libraries(rrr_io PUBLIC rrr_tuning yaml-cpp)
+target_compile_definitions(rrr_io PUBLIC RRR_VERSION="${PROJECT_VERSION}")
+
+add_executable(rrr-sim src/cli/main.cpp src/cli/cmd_run.cpp src/cli/cmd_kinematics.cpp
+                       src/cli/cmd_fis.cpp src/cli/cmd_config.cpp)
+target_link_libraries(rrr-sim PRIVATE rrr_io CLI11::CLI11)
+
+add_executable(rrr-bench bench/bench.cpp)
+target_link_libraries(rrr-bench PRIVATE rrr_io)
+
+if(RRR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

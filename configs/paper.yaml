@@ -1,0 +1,56 @@
+# The paper's case (model.md section 7): the documented defaults, Table 2's scaling and
+# Table 3's breakpoints. This file is also the embedded default of `rrr-sim run`.
+manipulator:
+  base_side: 1.0
+  l1: 0.4
+  l2: 0.4
+  l3: 0.2
+  working_modes: [1, 1, 1]
+  proximal: {mass: 0.2, com: 0.2, inertia: 0.0026666666666666666}
+  distal: {mass: 0.2, com: 0.2, inertia: 0.0026666666666666666}
+  platform: {mass: 0.5, inertia: 0.005}
+  motor: {inertia: 0.0, damping: 0.0}
+  gravity: [0.0, 0.0]
+trajectory:
+  type: circle
+  duration: 2.0
+  center: [0.5, 0.28867513459481287]
+  radius: 0.1
+  start_angle: 0.0
+  turns: 1
+  phi: 0.0
+simulation:
+  integrator: rkf45
+  rtol: 1.0e-8
+  atol: 1.0e-10
+  step: 1.0e-4
+  max_step: 5.0e-3
+  output_dt: 1.0e-3
+  control_dt: 0.0
+controllers:
+  - name: pd
+    type: pd
+    kp: 10.0
+    kd: 1.0
+  - name: fuzzy_pd
+    type: fuzzy_pd
+    scaling: {se: 10.0, sce: 1.0, su: 2.0}
+    kp: 10.0
+    kd: 1.0
+    breakpoints: {error: [0.0625, 0.4375], rate: [0.3594, 0.375]}
+    inference: {method: min-max, samples: 0}
+tuning:
+  controller: fuzzy_pd
+  algorithm: ga
+  population: 100
+  generations: 100
+  elite: 2
+  crossover_fraction: 0.8
+  crossover_ratio: 1.2
+  bits: 6
+  penalty: {initial: 10.0, factor: 100.0}
+  torque_bound: pd
+  seed: 1
+  threads: 0
+output:
+  dir: results/run

@@ -1,0 +1,109 @@
+// The control laws (model.md section 5): one ActuatorController per actuator, combined by a
+// ControlLaw that forms the errors, applies the optional torque limit and reports what each
+// actuator saw. The simulator calls only ControlLaw::evaluate.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "rrr/control/fis.hpp"
+#include "rrr/model/types.hpp"
+
+namespace rrr {
+
+/// What one actuator's controller sees: time [s], error e = wrap(q_d - q) [rad] and its rate
+/// de = dq_d - dq [rad/s].
+struct ActuatorSignal {
+  double t = 0.0, e = 0.0, de = 0.0;
+};
+
+/// The normalised signals of a fuzzy PD (zero for other controllers).
+struct FuzzyTrace {
+  double e_hat = 0.0, de_hat = 0.0, u_hat = 0.0;
+};
+
+class ActuatorController {
+ public:
+  virtual ~ActuatorController() = default;
+  /// Torque [N m]; a fuzzy controller also fills trace. Allocates nothing.
+  virtual double torque(const ActuatorSignal& s, FuzzyTrace& trace) const = 0;
+};
+
+/// tau = K_P e + K_D de (paper Eq. 14).
+class PdController final : public ActuatorController {
+ public:
+  PdController(double kp, double kd) : kp_(kp), kd_(kd) {}
+  double torque(const ActuatorSignal& s, FuzzyTrace&) const override {
+    return kp_ * s.e + kd_ * s.de;
+  }
+
+ private:
+  double kp_, kd_;
+};
+
+/// Scaling factors of the direct-action fuzzy PD.
+struct FuzzyScaling {
+  double se = 10.0;   ///< S_e [1/rad]
+  double sce = 1.0;   ///< S_ce [s/rad]
+  double su = 2.0;    ///< S_u [N m]
+};
+
+/// Direct-action fuzzy PD: e_hat = clamp(S_e e), de_hat = clamp(S_ce de), tau = S_u FIS(...).
+class FuzzyPdController final : public ActuatorController {
+ public:
+  FuzzyPdController(FuzzyScaling scaling, Fis fis) : scaling_(scaling), fis_(std::move(fis)) {}
+  double torque(const ActuatorSignal& s, FuzzyTrace& trace) const override;
+  const Fis& fis() const { return fis_; }
+
+ private:
+  FuzzyScaling scaling_;
+  Fis fis_;
+};
+
+/// tau = offset + amplitude sin(2 pi frequency t + phase), frequency in Hz.
+class SineTorque final : public ActuatorController {
+ public:
+  SineTorque(double offset, double amplitude, double frequency, double phase)
+      : offset_(offset), amplitude_(amplitude), frequency_(frequency), phase_(phase) {}
+  double torque(const ActuatorSignal& s, FuzzyTrace&) const override;
+
+ private:
+  double offset_, amplitude_, frequency_, phase_;
+};
+
+/// A torque table (t, tau) interpolated linearly, held before its first and after its last row.
+class TabulatedTorque final : public ActuatorController {
+ public:
+  TabulatedTorque(std::vector<double> t, std::vector<double> tau)
+      : t_(std::move(t)), tau_(std::move(tau)) {}
+  double torque(const ActuatorSignal& s, FuzzyTrace&) const override;
+
+ private:
+  std::vector<double> t_, tau_;
+};
+
+/// Everything a control law reports for one evaluation.
+struct ControlOutput {
+  Vec3 tau = Vec3::Zero();
+  Vec3 e = Vec3::Zero();
+  Vec3 de = Vec3::Zero();
+  std::array<FuzzyTrace, 3> fuzzy;
+};
+
+class ControlLaw {
+ public:
+  /// torque_limit <= 0 means none.
+  ControlLaw(std::array<std::unique_ptr<ActuatorController>, 3> axes, double torque_limit,
+             bool is_fuzzy);
+  ControlOutput evaluate(double t, const Vec3& q, const Vec3& dq, const Vec3& q_d,
+                         const Vec3& dq_d) const;
+  bool is_fuzzy() const { return is_fuzzy_; }
+
+ private:
+  std::array<std::unique_ptr<ActuatorController>, 3> axes_;
+  double torque_limit_;
+  bool is_fuzzy_;
+};
+
+}  // namespace rrr

@@ -1,0 +1,90 @@
+// A two-input, one-output fuzzy inference system with triangular sets and a complete rule
+// grid: Mamdani min-max (as in MATLAB's and Octave's toolboxes) or product-sum
+// (model.md section 5). Evaluation allocates nothing and visits only the rules that fire.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace rrr {
+
+/// Triangle rising from a to a peak 1 at b and falling to c (a <= b <= c). A degenerate side
+/// (a == b or b == c) is a shoulder: the set is 1 at b.
+struct Triangle {
+  double a, b, c;
+  double operator()(double x) const {
+    if (x < b) return x <= a ? 0.0 : (x - a) / (b - a);
+    if (x > b) return x >= c ? 0.0 : (c - x) / (c - b);
+    return 1.0;
+  }
+};
+
+enum class Inference { MinMax, ProductSum };
+
+/// How the centroid of the aggregate is computed. Exact integrates the piecewise-linear
+/// aggregate; the sampled rules use `samples` points (cells for Midpoint) of the universe:
+/// Discrete is MATLAB's sum(y mu) / sum(mu), Trapezoid is Octave's fuzzy-logic-toolkit
+/// (trapz), Midpoint is fuzzylite's Centroid with resolution = samples.
+enum class CentroidRule { Exact, Discrete, Trapezoid, Midpoint };
+
+struct Defuzzifier {
+  CentroidRule rule = CentroidRule::Exact;
+  int samples = 0;
+};
+
+class Fis {
+ public:
+  static constexpr int kMaxInputSets = 16;
+  static constexpr int kMaxOutputSets = 32;
+
+  /// rules[i * input2.size() + j] is the output set of "if x1 is input1[i] and x2 is
+  /// input2[j]" (-1: no rule). Inputs are clamped to the universe [lo, hi] of each variable.
+  Fis(std::vector<Triangle> input1, std::vector<Triangle> input2, std::vector<Triangle> output,
+      std::vector<int> rules, Inference inference, Defuzzifier defuzzifier, double lo = -1.0,
+      double hi = 1.0);
+
+  double evaluate(double x1, double x2) const;
+
+  int input_size(int w) const { return w == 0 ? n1_ : n2_; }
+  const Triangle& input_set(int w, int k) const { return w == 0 ? in1_[k] : in2_[k]; }
+  int output_size() const { return no_; }
+  const Triangle& output_set(int k) const { return out_[k]; }
+  int rule(int i, int j) const { return rules_[i * kMaxInputSets + j]; }
+  Inference inference() const { return inference_; }
+  Defuzzifier defuzzifier() const { return defuzzifier_; }
+  double lo() const { return lo_; }
+  double hi() const { return hi_; }
+
+ private:
+  struct Firing {
+    int count = 0;
+    std::array<int, kMaxOutputSets> set;        ///< fired output sets
+    std::array<double, kMaxOutputSets> weight;  ///< their strengths
+  };
+  double aggregate(const Firing& f, double y) const;
+  double exact_min_max_centroid(const Firing& f) const;
+  double sampled_centroid(const Firing& f) const;
+
+  std::array<Triangle, kMaxInputSets> in1_, in2_;
+  std::array<Triangle, kMaxOutputSets> out_;
+  std::array<int, kMaxInputSets * kMaxInputSets> rules_;
+  int n1_, n2_, no_;
+  Inference inference_;
+  Defuzzifier defuzzifier_;
+  double lo_, hi_;
+};
+
+/// Breakpoints (S1, S2) of one input's seven sets, 0 < S1 < S2 < 1.
+struct Breakpoints {
+  double s1 = 1.0 / 3.0;
+  double s2 = 2.0 / 3.0;
+};
+
+/// The paper's FIS: 7 + 7 input sets with peaks [-1, -S2, -S1, 0, S1, S2, 1], 13 output sets
+/// with peaks -1 + (m - 1) / 6, rule (i, j) -> U_{i+j-1}. End sets get a foot mirrored outside
+/// [-1, 1] (identical inside, and loadable by Octave's toolkit).
+Fis make_fuzzy_pd_fis(Breakpoints error, Breakpoints rate, Inference inference,
+                      Defuzzifier defuzzifier);
+
+}  // namespace rrr

@@ -1,0 +1,39 @@
+// Desired joint motion from a desired platform motion (model.md section 4), and the check
+// that a trajectory stays reachable and clear of singularities before anything is simulated.
+#pragma once
+
+#include <string>
+
+#include "rrr/control/trajectory.hpp"
+#include "rrr/model/kinematics.hpp"
+
+namespace rrr {
+
+/// q_d = IK(p_d), dq_d = J_q^-1 J_x dp_d.
+struct JointReference {
+  PoseSample pose;
+  Vec3 q_d = Vec3::Zero();
+  Vec3 dq_d = Vec3::Zero();
+  int unreachable_leg = -1;
+};
+
+JointReference joint_reference(const Manipulator& m, const PoseSample& pose);
+
+/// Closest approach to each singularity allowed along a desired trajectory: |sin(beta - theta)|
+/// and |det J_x| / l3 below this are refused (the Newton direct kinematics and the inverse
+/// Jacobians lose accuracy near either).
+constexpr double kSingularityMargin = 1e-2;
+
+struct TrajectoryCheck {
+  bool ok = true;
+  double t = 0.0;        ///< where it first fails
+  Pose p = Pose::Zero();
+  std::string reason;    ///< "leg 2 out of reach", "type I singularity (...)", ...
+  double min_type1 = 1.0;   ///< over the checked samples
+  double min_abs_type2 = 0.0;
+};
+
+/// Samples the trajectory every dt (and at its end) and reports the first failure.
+TrajectoryCheck check_trajectory(const Manipulator& m, const Trajectory& trajectory, double dt);
+
+}  // namespace rrr

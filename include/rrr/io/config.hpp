@@ -1,0 +1,107 @@
+// The YAML config of interface.md, loaded strictly: every key checked for type, range and
+// finiteness; unknown keys rejected with a "did you mean"; every error of a file collected
+// and reported as one line "FILE:LINE:COL: KEY ..." before anything runs.
+#pragma once
+
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "rrr/control/controllers.hpp"
+#include "rrr/model/manipulator.hpp"
+#include "rrr/sim/simulator.hpp"
+
+namespace rrr {
+
+struct TrajectoryConfig {
+  std::string type = "circle";  ///< circle | line | waypoints | csv
+  double duration = 2.0;        ///< [s]
+  Vec2 center{0.5, 0.28867513459481287};
+  double radius = 0.1;
+  double start_angle = 0.0;
+  double turns = 1.0;
+  double phi = 0.0;
+  Pose from = Pose::Zero(), to = Pose::Zero();  ///< line
+  std::vector<double> times;                    ///< waypoints and csv rows
+  std::vector<Pose> poses;
+  std::string file;  ///< csv, as an absolute path
+};
+
+struct TorqueConfig {
+  std::string type = "sine";  ///< sine | csv
+  Vec3 offset = Vec3::Zero(), amplitude = Vec3::Zero(), frequency = Vec3::Zero(),
+       phase = Vec3::Zero();
+  std::string file;  ///< csv, as an absolute path
+  std::vector<double> times;
+  std::vector<Vec3> torques;
+};
+
+struct ControllerConfig {
+  std::string name;
+  std::string type;  ///< pd | fuzzy_pd | open_loop
+  double kp = 10.0, kd = 1.0;
+  bool scaling_auto = false;  ///< level 1 from a PD run with kp, kd
+  FuzzyScaling scaling;
+  Breakpoints error{0.0625, 0.4375}, rate{0.3594, 0.375};
+  Inference inference = Inference::MinMax;
+  int samples = 0;  ///< 0 = exact centroid; N = MATLAB's discrete centroid on N points
+  TorqueConfig torque;
+  double torque_limit = 0.0;  ///< 0 = none [N m]
+};
+
+struct TuningConfig {
+  std::string controller = "fuzzy_pd";
+  std::string algorithm = "ga";
+  int population = 100;
+  int generations = 100;
+  int elite = 2;
+  double crossover_fraction = 0.8;
+  double crossover_ratio = 1.2;
+  int bits = 6;
+  double penalty_initial = 10.0;
+  double penalty_factor = 100.0;
+  bool torque_bound_pd = true;  ///< the PD run's max |tau|
+  double torque_bound = 0.0;    ///< when not torque_bound_pd [N m]
+  int seed = 1;
+  int threads = 0;
+};
+
+struct Config {
+  Manipulator manipulator;
+  TrajectoryConfig trajectory;
+  SimulationSettings simulation;
+  std::vector<ControllerConfig> controllers;
+  TuningConfig tuning;
+  std::string output_dir = "results/run";
+};
+
+/// A config the user must fix: one line per fault, each "FILE:LINE:COL: message".
+class ConfigError : public std::runtime_error {
+ public:
+  explicit ConfigError(std::vector<std::string> errors);
+  const std::vector<std::string>& errors() const { return errors_; }
+
+ private:
+  std::vector<std::string> errors_;
+};
+
+/// Parses a config text. `source` names it in messages, `base_dir` resolves relative file
+/// paths; each override "a.b.0.c=VALUE" replaces one value (VALUE is read as YAML) before
+/// validation, and errors in it are reported against "--set a.b.0.c".
+Config parse_config(const std::string& text, const std::string& source,
+                    const std::string& base_dir, const std::vector<std::string>& overrides);
+
+/// Reads and parses a file (base_dir = its directory).
+Config load_config_file(const std::string& path, const std::vector<std::string>& overrides);
+
+/// The embedded default config (configs/paper.yaml, compiled in).
+const std::string& embedded_config_text();
+Config load_default_config(const std::vector<std::string>& overrides);
+
+/// The fully resolved config as YAML: every key, numbers in full precision.
+std::string resolved_config_yaml(const Config& config);
+
+const char* integrator_name(IntegratorKind k);
+
+}  // namespace rrr

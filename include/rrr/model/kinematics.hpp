@@ -1,0 +1,56 @@
+// Inverse kinematics, the closed-chain configuration, velocity Jacobians and singularity
+// measures (model.md section 2). Pure functions; nothing allocates.
+#pragma once
+
+#include <array>
+
+#include "rrr/model/manipulator.hpp"
+
+namespace rrr {
+
+/// Result of inverse kinematics: q, or the first leg (0-based) that cannot reach.
+struct InverseKinematics {
+  Vec3 q = Vec3::Zero();
+  int unreachable_leg = -1;  ///< -1 when every leg reaches
+  bool ok() const { return unreachable_leg < 0; }
+};
+
+/// theta_i = alpha_i + sigma_i psi_i (paper Eq. 1-10, ERRATA Eq. 2), alpha_i in (-pi, pi].
+InverseKinematics inverse_kinematics(const Manipulator& m, const Pose& p);
+
+/// Every point and angle of the mechanism for a consistent (q, p).
+struct Configuration {
+  Vec3 q = Vec3::Zero();  ///< theta_i
+  Pose p = Pose::Zero();
+  Vec3 beta = Vec3::Zero();  ///< distal link angles
+  Vec3 Phi = Vec3::Zero();   ///< platform joint directions
+  std::array<Vec2, 3> E;     ///< elbows
+  std::array<Vec2, 3> C;     ///< platform joints
+  std::array<Vec2, 3> n;     ///< n_i = (C_i - E_i) / l2 = u(beta_i) when closed
+};
+
+Configuration configuration(const Manipulator& m, const Vec3& q, const Pose& p);
+
+/// Loop-closure residuals |C_i - E_i| - l2 [m].
+Vec3 closure_residual(const Manipulator& m, const Vec3& q, const Pose& p);
+
+/// Row i of J_x = [n_ix, n_iy, -l3 n_i . u'(Phi_i)]; J_x dp = J_q dq.
+Mat3 jacobian_x(const Manipulator& m, const Configuration& c);
+/// J_q = diag(l1 sin(beta_i - theta_i)).
+Vec3 jacobian_q_diagonal(const Manipulator& m, const Configuration& c);
+
+/// Passive joint angles wrapped to (-pi, pi]: gamma_i = beta_i - theta_i, delta_i = phi - beta_i.
+Vec3 elbow_angles(const Configuration& c);
+Vec3 platform_joint_angles(const Configuration& c);
+
+/// Type I measure: min_i |sin(beta_i - theta_i)| (0 = a leg stretched or folded).
+double type1_measure(const Configuration& c);
+/// Type II measure: det J_x / l3 (0 = the platform gains a freedom).
+double type2_measure(const Manipulator& m, const Configuration& c);
+
+/// Twist of the platform for joint rates dq: dp = J_x^-1 J_q dq.
+Pose platform_rates(const Manipulator& m, const Configuration& c, const Vec3& dq);
+/// Joint rates for a platform twist: dq = J_q^-1 J_x dp.
+Vec3 joint_rates(const Manipulator& m, const Configuration& c, const Pose& dp);
+
+}  // namespace rrr

@@ -1,0 +1,67 @@
+// Closed-chain simulation in the active coordinates: state (q, dq); every right-hand side
+// recovers the platform pose by warm-started Newton direct kinematics, then solves
+// M ddq = tau - C dq - G - b_m dq (model.md sections 3 and 5).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "rrr/control/controllers.hpp"
+#include "rrr/control/trajectory.hpp"
+#include "rrr/model/manipulator.hpp"
+
+namespace rrr {
+
+enum class IntegratorKind {
+  Rkf45,       ///< ARKODE ERKStep, Fehlberg 6(4)5 (the paper's Runge-Kutta-Fehlberg)
+  CvodeAdams,  ///< CVODE, Adams-Moulton with fixed-point iteration
+  CvodeBdf,    ///< CVODE, BDF with Newton iteration and a dense linear solver
+  Rk4,         ///< classical fourth-order Runge-Kutta with a fixed step
+};
+
+struct SimulationSettings {
+  IntegratorKind integrator = IntegratorKind::Rkf45;
+  double rtol = 1e-8;        ///< relative tolerance (adaptive integrators)
+  double atol = 1e-10;       ///< absolute tolerance (adaptive integrators)
+  double step = 1e-4;        ///< rk4's step [s] (shortened to land on output and control times)
+  double max_step = 5e-3;    ///< adaptive integrators' largest step [s]
+  double initial_step = 1e-5;  ///< adaptive integrators' first step [s] (model.md section 5)
+  double output_dt = 1e-3;   ///< sampling of the output [s]
+  double control_dt = 0.0;   ///< 0 = continuous control; > 0 = zero-order hold period [s]
+};
+
+/// One output row.
+struct Sample {
+  double t = 0.0;
+  Pose p_d = Pose::Zero(), p = Pose::Zero();
+  Vec3 q_d = Vec3::Zero(), q = Vec3::Zero(), dq = Vec3::Zero();
+  ControlOutput control;  ///< tau as applied (the held sample under zero-order hold)
+  double kinetic_energy = 0.0, potential_energy = 0.0;
+};
+
+struct SimulationResult {
+  std::vector<Sample> samples;
+  bool complete = false;
+  std::string status;  ///< "ok", or what stopped the run, when and where
+  long rhs_evals = 0;
+  double wall_s = 0.0;
+};
+
+/// Initial state; by default the manipulator starts at rest at q_d(0).
+struct InitialState {
+  Vec3 q = Vec3::Zero();
+  Vec3 dq = Vec3::Zero();
+  Pose p = Pose::Zero();  ///< the platform pose matching q (the first warm start)
+};
+
+InitialState rest_at_start(const Manipulator& m, const Trajectory& trajectory);
+
+/// Simulates [0, trajectory.duration()]. The trajectory must have been checked
+/// (check_trajectory); a failure during the run is reported in the result, not thrown.
+SimulationResult simulate(const Manipulator& m, const Trajectory& trajectory,
+                          const ControlLaw& law, const SimulationSettings& settings,
+                          const InitialState& initial);
+SimulationResult simulate(const Manipulator& m, const Trajectory& trajectory,
+                          const ControlLaw& law, const SimulationSettings& settings);
+
+}  // namespace rrr

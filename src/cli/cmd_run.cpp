@@ -1,0 +1,68 @@
+#include <cstdio>
+#include <iostream>
+
+#include "commands.hpp"
+#include "rrr/io/runner.hpp"
+
+namespace rrr::cli {
+
+namespace {
+struct RunOptions {
+  std::string config;
+  std::string dir;
+  std::vector<std::string> sets;
+  bool quiet = false;
+};
+
+/// The paper's Table 4 with the tracking errors, one row per controller.
+void print_table(const std::vector<ControllerRun>& runs) {
+  std::printf("%-16s %12s %12s %10s %10s %10s %10s  %s\n", "controller", "max_e_xy[m]",
+              "rms_e_xy[m]", "|tau1|[Nm]", "|tau2|[Nm]", "|tau3|[Nm]", "|tau|[Nm]", "status");
+  for (const ControllerRun& r : runs) {
+    const RunMetrics& m = r.metrics;
+    std::printf("%-16s %12.6f %12.6f %10.4f %10.4f %10.4f %10.4f  %s\n", r.name.c_str(),
+                m.max_e_xy, m.rms_e_xy, m.max_abs_tau(0), m.max_abs_tau(1), m.max_abs_tau(2),
+                m.max_abs_tau_all, r.result.complete ? "ok" : "incomplete");
+  }
+}
+}  // namespace
+
+void setup_run(CLI::App& app, Action& action) {
+  auto opt = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "run", "Simulate every controller of the config on its trajectory and write the run files");
+  cmd->add_option("config", opt->config, "config file (default: the embedded paper's case)");
+  cmd->add_option("-o,--output", opt->dir, "output folder (default: output.dir, results/run)");
+  cmd->add_option("--set", opt->sets, "override a config value: KEY=VALUE, e.g. controllers.0.kp=12")
+      ->take_all();
+  cmd->add_flag("-q,--quiet", opt->quiet, "no statistics on stderr");
+  cmd->callback([opt, &action] {
+    action = [opt] {
+      Config config = load(opt->config, opt->sets);
+      if (config.controllers.empty())
+        throw ConfigError({(opt->config.empty() ? std::string("<embedded>") : opt->config) +
+                           ": controllers: the config lists no controller to run"});
+      const std::string dir = opt->dir.empty() ? config.output_dir : opt->dir;
+      prepare_output_dir(dir);
+      const std::vector<ControllerRun> runs = run_all(config);
+      write_run_files(dir, config, runs);
+      print_table(runs);
+      std::fflush(stdout);
+      int status = 0;
+      for (const ControllerRun& r : runs) {
+        if (!opt->quiet)
+          std::fprintf(stderr, "%s: %zu samples, %ld right-hand sides, %.1f ms\n", r.name.c_str(),
+                       r.result.samples.size(), r.result.rhs_evals, 1e3 * r.result.wall_s);
+        if (!r.result.complete) {
+          std::fprintf(stderr, "error: %s stopped early: %s\n", r.name.c_str(),
+                       r.result.status.c_str());
+          status = 1;
+        }
+      }
+      if (!opt->quiet) std::fprintf(stderr, "wrote %s\n", dir.c_str());
+      return status;
+    };
+  });
+}
+
+}  // namespace rrr::cli

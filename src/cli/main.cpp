@@ -1,0 +1,53 @@
+// rrr-sim: simulate a planar 3-RRR parallel manipulator and design its controllers.
+// Exit status: 0 success, 1 the run itself failed, 2 bad usage or a bad config.
+#include <iostream>
+
+#include "commands.hpp"
+#include "rrr/io/results.hpp"
+
+namespace rrr::cli {
+Config load(const std::string& path, const std::vector<std::string>& overrides) {
+  return path.empty() ? load_default_config(overrides) : load_config_file(path, overrides);
+}
+}  // namespace rrr::cli
+
+int main(int argc, char** argv) {
+  using namespace rrr;
+  CLI::App app{"rrr-sim: a planar 3-RRR parallel manipulator, its dynamics and its PD and fuzzy "
+               "PD controllers"};
+  app.set_version_flag("--version", std::string("rrr-sim ") + RRR_VERSION);
+  app.require_subcommand(1);
+  cli::Action action;
+  cli::setup_run(app, action);
+  cli::setup_ik(app, action);
+  cli::setup_fk(app, action);
+  cli::setup_fis(app, action);
+  cli::setup_config(app, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  try {
+    return action();
+  } catch (const ConfigError& e) {
+    for (const auto& line : e.errors()) std::cerr << "error: " << line << "\n";
+    return 2;
+  } catch (const OutputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const cli::UsageError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,44 @@
+#include "rrr/control/controllers.hpp"
+
+#include <algorithm>
+
+namespace rrr {
+
+double FuzzyPdController::torque(const ActuatorSignal& s, FuzzyTrace& trace) const {
+  trace.e_hat = std::clamp(scaling_.se * s.e, -1.0, 1.0);
+  trace.de_hat = std::clamp(scaling_.sce * s.de, -1.0, 1.0);
+  trace.u_hat = fis_.evaluate(trace.e_hat, trace.de_hat);
+  return scaling_.su * trace.u_hat;
+}
+
+double SineTorque::torque(const ActuatorSignal& s, FuzzyTrace&) const {
+  return offset_ + amplitude_ * std::sin(2.0 * kPi * frequency_ * s.t + phase_);
+}
+
+double TabulatedTorque::torque(const ActuatorSignal& s, FuzzyTrace&) const {
+  if (s.t <= t_.front()) return tau_.front();
+  if (s.t >= t_.back()) return tau_.back();
+  const size_t k = size_t(std::upper_bound(t_.begin(), t_.end(), s.t) - t_.begin()) - 1;
+  const double w = (s.t - t_[k]) / (t_[k + 1] - t_[k]);
+  return (1.0 - w) * tau_[k] + w * tau_[k + 1];
+}
+
+ControlLaw::ControlLaw(std::array<std::unique_ptr<ActuatorController>, 3> axes,
+                       double torque_limit, bool is_fuzzy)
+    : axes_(std::move(axes)), torque_limit_(torque_limit), is_fuzzy_(is_fuzzy) {}
+
+ControlOutput ControlLaw::evaluate(double t, const Vec3& q, const Vec3& dq, const Vec3& q_d,
+                                   const Vec3& dq_d) const {
+  ControlOutput out;
+  for (int i = 0; i < 3; ++i) {
+    const ActuatorSignal s{t, wrap_angle(q_d(i) - q(i)), dq_d(i) - dq(i)};
+    out.e(i) = s.e;
+    out.de(i) = s.de;
+    double tau = axes_[i]->torque(s, out.fuzzy[i]);
+    if (torque_limit_ > 0.0) tau = std::clamp(tau, -torque_limit_, torque_limit_);
+    out.tau(i) = tau;
+  }
+  return out;
+}
+
+}  // namespace rrr

@@ -1,0 +1,207 @@
+#include "rrr/control/fis.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <stdexcept>
+
+namespace rrr {
+
+Fis::Fis(std::vector<Triangle> input1, std::vector<Triangle> input2, std::vector<Triangle> output,
+         std::vector<int> rules, Inference inference, Defuzzifier defuzzifier, double lo,
+         double hi)
+    : n1_(int(input1.size())),
+      n2_(int(input2.size())),
+      no_(int(output.size())),
+      inference_(inference),
+      defuzzifier_(defuzzifier),
+      lo_(lo),
+      hi_(hi) {
+  if (n1_ > kMaxInputSets || n2_ > kMaxInputSets || no_ > kMaxOutputSets || n1_ == 0 ||
+      n2_ == 0 || no_ == 0 || rules.size() != size_t(n1_ * n2_))
+    throw std::invalid_argument("fis: set counts or rule table size out of range");
+  std::copy(input1.begin(), input1.end(), in1_.begin());
+  std::copy(input2.begin(), input2.end(), in2_.begin());
+  std::copy(output.begin(), output.end(), out_.begin());
+  rules_.fill(-1);
+  for (int i = 0; i < n1_; ++i)
+    for (int j = 0; j < n2_; ++j) {
+      const int k = rules[i * n2_ + j];
+      if (k >= no_) throw std::invalid_argument("fis: rule names a missing output set");
+      rules_[i * kMaxInputSets + j] = k;
+    }
+}
+
+double Fis::aggregate(const Firing& f, double y) const {
+  double mu = 0.0;
+  for (int r = 0; r < f.count; ++r) {
+    const double v = out_[f.set[r]](y);
+    mu = inference_ == Inference::MinMax ? std::max(mu, std::min(f.weight[r], v))
+                                         : mu + f.weight[r] * v;
+  }
+  return mu;
+}
+
+namespace {
+
+/// Sorts a short array in place (insertion sort: the arrays here hold a few dozen values).
+template <size_t N>
+void sort_prefix(std::array<double, N>& a, int n) {
+  for (int i = 1; i < n; ++i)
+    for (int j = i; j > 0 && a[j - 1] > a[j]; --j) std::swap(a[j - 1], a[j]);
+}
+
+}  // namespace
+
+// The min-max aggregate mu(y) = max_k min(w_k, U_k(y)) is piecewise linear. Between
+// consecutive points among the sets' feet, peaks and clip points each clipped set is one line,
+// and the upper envelope of lines only bends where two of them cross; adding those crossings
+// leaves mu linear on every sub-interval, where its area and first moment are exact.
+double Fis::exact_min_max_centroid(const Firing& f) const {
+  std::array<double, 2 + 5 * kMaxOutputSets> pts;
+  int np = 0;
+  pts[np++] = lo_;
+  pts[np++] = hi_;
+  for (int r = 0; r < f.count; ++r) {
+    const Triangle& T = out_[f.set[r]];
+    const double w = f.weight[r];
+    for (double x : {T.a, T.b, T.c, T.a + w * (T.b - T.a), T.c - w * (T.c - T.b)})
+      if (x > lo_ && x < hi_) pts[np++] = x;
+  }
+  sort_prefix(pts, np);
+
+  double area = 0.0, moment = 0.0;
+  std::array<double, 2 + kMaxOutputSets * (kMaxOutputSets - 1) / 2> sub;
+  std::array<double, kMaxOutputSets> slope, icpt;
+  for (int k = 0; k + 1 < np; ++k) {
+    const double x0 = pts[k], x1 = pts[k + 1];
+    if (!(x1 > x0)) continue;
+    // The line of each clipped set on (x0, x1), read at the midpoint.
+    const double xm = 0.5 * (x0 + x1);
+    for (int r = 0; r < f.count; ++r) {
+      const Triangle& T = out_[f.set[r]];
+      const double v = T(xm);
+      if (v >= f.weight[r] || v == 0.0) {
+        slope[r] = 0.0;
+        icpt[r] = std::min(v, f.weight[r]);
+      } else if (xm < T.b) {
+        slope[r] = 1.0 / (T.b - T.a);
+        icpt[r] = -T.a * slope[r];
+      } else {
+        slope[r] = -1.0 / (T.c - T.b);
+        icpt[r] = -T.c * slope[r];
+      }
+    }
+    int ns = 0;
+    sub[ns++] = x0;
+    sub[ns++] = x1;
+    for (int r = 0; r < f.count; ++r)
+      for (int s = r + 1; s < f.count; ++s) {
+        const double ds = slope[r] - slope[s];
+        if (ds == 0.0) continue;
+        const double x = (icpt[s] - icpt[r]) / ds;
+        if (x > x0 && x < x1) sub[ns++] = x;
+      }
+    sort_prefix(sub, ns);
+    for (int s = 0; s + 1 < ns; ++s) {
+      const double a = sub[s], b = sub[s + 1];
+      double ya = 0.0, yb = 0.0;
+      for (int r = 0; r < f.count; ++r) {
+        ya = std::max(ya, slope[r] * a + icpt[r]);
+        yb = std::max(yb, slope[r] * b + icpt[r]);
+      }
+      area += 0.5 * (b - a) * (ya + yb);
+      moment += (b - a) * (a * (2.0 * ya + yb) + b * (ya + 2.0 * yb)) / 6.0;
+    }
+  }
+  return area > 0.0 ? moment / area : 0.5 * (lo_ + hi_);
+}
+
+double Fis::sampled_centroid(const Firing& f) const {
+  const int n = defuzzifier_.samples;
+  double num = 0.0, den = 0.0;
+  if (defuzzifier_.rule == CentroidRule::Midpoint) {
+    const double dy = (hi_ - lo_) / n;
+    for (int s = 0; s < n; ++s) {
+      const double y = lo_ + (s + 0.5) * dy;
+      const double mu = aggregate(f, y);
+      num += y * mu;
+      den += mu;
+    }
+  } else {
+    const bool trapezoid = defuzzifier_.rule == CentroidRule::Trapezoid;
+    for (int s = 0; s < n; ++s) {
+      const double y = lo_ + (hi_ - lo_) * s / (n - 1);
+      const double w = trapezoid && (s == 0 || s == n - 1) ? 0.5 : 1.0;
+      const double mu = w * aggregate(f, y);
+      num += y * mu;
+      den += mu;
+    }
+  }
+  return den > 0.0 ? num / den : 0.5 * (lo_ + hi_);
+}
+
+double Fis::evaluate(double x1, double x2) const {
+  x1 = std::clamp(x1, lo_, hi_);
+  x2 = std::clamp(x2, lo_, hi_);
+  // Only the sets with non-zero membership take part; with a partition that is two per input.
+  std::array<int, kMaxInputSets> a1, a2;
+  std::array<double, kMaxInputSets> m1, m2;
+  int c1 = 0, c2 = 0;
+  for (int i = 0; i < n1_; ++i)
+    if (const double v = in1_[i](x1); v > 0.0) a1[c1] = i, m1[c1++] = v;
+  for (int j = 0; j < n2_; ++j)
+    if (const double v = in2_[j](x2); v > 0.0) a2[c2] = j, m2[c2++] = v;
+
+  Firing f;
+  for (int p = 0; p < c1; ++p)
+    for (int q = 0; q < c2; ++q) {
+      const int k = rules_[a1[p] * kMaxInputSets + a2[q]];
+      if (k < 0) continue;
+      const double w = inference_ == Inference::MinMax ? std::min(m1[p], m2[q]) : m1[p] * m2[q];
+      int r = 0;
+      while (r < f.count && f.set[r] != k) ++r;
+      if (r == f.count) f.set[f.count] = k, f.weight[f.count++] = 0.0;
+      f.weight[r] = inference_ == Inference::MinMax ? std::max(f.weight[r], w) : f.weight[r] + w;
+    }
+  if (f.count == 0) return 0.5 * (lo_ + hi_);  // no rule fires: the middle of the universe
+
+  if (defuzzifier_.rule != CentroidRule::Exact) return sampled_centroid(f);
+  if (inference_ == Inference::ProductSum) {
+    // Centroid of the sum of the scaled, uncut sets: sum_k W_k A_k c_k / sum_k W_k A_k, with
+    // A_k = (c - a) / 2 the set's area and c_k = (a + b + c) / 3 its centroid.
+    double num = 0.0, den = 0.0;
+    for (int r = 0; r < f.count; ++r) {
+      const Triangle& T = out_[f.set[r]];
+      const double A = 0.5 * (T.c - T.a);
+      num += f.weight[r] * A * (T.a + T.b + T.c) / 3.0;
+      den += f.weight[r] * A;
+    }
+    return num / den;
+  }
+  return exact_min_max_centroid(f);
+}
+
+Fis make_fuzzy_pd_fis(Breakpoints error, Breakpoints rate, Inference inference,
+                      Defuzzifier defuzzifier) {
+  auto input_sets = [](Breakpoints b) {
+    const std::array<double, 7> c{-1.0, -b.s2, -b.s1, 0.0, b.s1, b.s2, 1.0};
+    std::vector<Triangle> sets;
+    for (int k = 0; k < 7; ++k) {
+      const double left = k == 0 ? 2.0 * c[0] - c[1] : c[k - 1];
+      const double right = k == 6 ? 2.0 * c[6] - c[5] : c[k + 1];
+      sets.push_back({left, c[k], right});
+    }
+    return sets;
+  };
+  std::vector<Triangle> out;
+  for (int m = 0; m < 13; ++m) {
+    const double d = -1.0 + m / 6.0;
+    out.push_back({d - 1.0 / 6.0, d, d + 1.0 / 6.0});
+  }
+  std::vector<int> rules(49);
+  for (int i = 0; i < 7; ++i)
+    for (int j = 0; j < 7; ++j) rules[i * 7 + j] = i + j;  // U_{i+j-1} in 1-based indices
+  return Fis(input_sets(error), input_sets(rate), out, rules, inference, defuzzifier);
+}
+
+}  // namespace rrr

@@ -1,0 +1,59 @@
+#include "rrr/control/reference.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace rrr {
+
+JointReference joint_reference(const Manipulator& m, const PoseSample& pose) {
+  JointReference r;
+  r.pose = pose;
+  const InverseKinematics ik = inverse_kinematics(m, pose.p);
+  r.unreachable_leg = ik.unreachable_leg;
+  if (!ik.ok()) return r;
+  r.q_d = ik.q;
+  r.dq_d = joint_rates(m, configuration(m, ik.q, pose.p), pose.dp);
+  return r;
+}
+
+TrajectoryCheck check_trajectory(const Manipulator& m, const Trajectory& trajectory, double dt) {
+  TrajectoryCheck check;
+  check.min_abs_type2 = std::numeric_limits<double>::infinity();
+  const double T = trajectory.duration();
+  const long n = std::max(1L, long(std::ceil(T / dt - 1e-9)));
+  for (long k = 0; k <= n; ++k) {
+    const double t = std::min(T, k * dt);
+    const PoseSample s = trajectory.at(t);
+    auto fail = [&](std::string why) {
+      check.ok = false;
+      check.t = t;
+      check.p = s.p;
+      check.reason = std::move(why);
+    };
+    if (!s.p.allFinite()) {
+      fail("the desired pose is not finite");
+      return check;
+    }
+    const InverseKinematics ik = inverse_kinematics(m, s.p);
+    if (!ik.ok()) {
+      fail("leg " + std::to_string(ik.unreachable_leg + 1) + " out of reach");
+      return check;
+    }
+    const Configuration c = configuration(m, ik.q, s.p);
+    const double s1 = type1_measure(c), s2 = std::abs(type2_measure(m, c));
+    check.min_type1 = std::min(check.min_type1, s1);
+    check.min_abs_type2 = std::min(check.min_abs_type2, s2);
+    if (s1 < kSingularityMargin) {
+      fail("near a type I singularity (min |sin(beta_i - theta_i)| = " + std::to_string(s1) + ")");
+      return check;
+    }
+    if (s2 < kSingularityMargin) {
+      fail("near a type II singularity (|det J_x| / l3 = " + std::to_string(s2) + ")");
+      return check;
+    }
+  }
+  return check;
+}
+
+}  // namespace rrr

@@ -1,0 +1,613 @@
+#include "rrr/io/config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "rrr/control/reference.hpp"
+#include "rrr/io/csv.hpp"
+#include "rrr/io/factory.hpp"
+
+namespace rrr {
+
+ConfigError::ConfigError(std::vector<std::string> errors)
+    : std::runtime_error(errors.empty() ? "bad config" : errors.front()),
+      errors_(std::move(errors)) {}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> d(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) d[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = d[0];
+    d[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = d[j];
+      d[j] = std::min({d[j] + 1, d[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
+      diag = up;
+    }
+  }
+  return d[b.size()];
+}
+
+std::string show(const YAML::Node& n) {
+  if (!n || n.IsNull()) return "nothing";
+  if (n.IsScalar()) return n.Scalar();
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+/// Collects the faults of one config with their locations.
+struct Reader {
+  std::string source;
+  std::string base_dir;
+  std::vector<std::pair<std::string, std::string>> overrides;  // path, value text
+  std::vector<std::string> errors;
+
+  std::string where(const YAML::Node& n, const std::string& path) const {
+    for (const auto& [p, v] : overrides)
+      if (path == p || path.rfind(p + ".", 0) == 0) return "--set " + p + "=" + v;
+    if (n && !n.Mark().is_null())
+      return source + ":" + std::to_string(n.Mark().line + 1) + ":" +
+             std::to_string(n.Mark().column + 1);
+    return source;
+  }
+  void fail(const YAML::Node& n, const std::string& path, const std::string& what) {
+    errors.push_back(where(n, path) + ": " + path + " " + what);
+  }
+};
+
+/// Lower bound on a number: none, > v or >= v.
+struct Bound {
+  enum Kind { None, Greater, AtLeast } kind = None;
+  double v = 0.0;
+};
+constexpr Bound any{};
+constexpr Bound positive{Bound::Greater, 0.0};
+constexpr Bound non_negative{Bound::AtLeast, 0.0};
+
+/// One mapping of the config: checks its keys and reads typed values with defaults.
+class Section {
+ public:
+  Section(Reader& r, YAML::Node node, std::string path, std::vector<std::string> keys)
+      : r_(r), node_(node), path_(std::move(path)) {
+    if (!node_ || node_.IsNull()) return;
+    if (!node_.IsMap()) {
+      r_.fail(node_, path_, "must be a mapping (got " + show(node_) + ")");
+      node_ = YAML::Node();
+      return;
+    }
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.Scalar();
+      if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
+      std::string hint;
+      size_t best = 3;
+      for (const auto& k : keys)
+        if (const size_t d = edit_distance(key, k); d < best) best = d, hint = k;
+      r_.fail(kv.first, join(key),
+              "is not a known key" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+    }
+  }
+
+  bool has(const std::string& key) const { return node_ && node_[key]; }
+  YAML::Node get(const std::string& key) const { return node_ ? node_[key] : YAML::Node(); }
+  std::string join(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  Reader& reader() { return r_; }
+
+  double number(const std::string& key, double def, Bound b = any) {
+    if (!has(key)) return def;
+    return to_number(get(key), join(key), def, b);
+  }
+  double to_number(const YAML::Node& n, const std::string& path, double def, Bound b) {
+    double v = 0.0;
+    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) {
+      r_.fail(n, path, "must be a number (got " + show(n) + ")");
+      return def;
+    }
+    if (!std::isfinite(v)) {
+      r_.fail(n, path, "must be finite (got " + show(n) + ")");
+      return def;
+    }
+    if ((b.kind == Bound::Greater && !(v > b.v)) || (b.kind == Bound::AtLeast && !(v >= b.v))) {
+      r_.fail(n, path,
+              std::string("must be ") + (b.kind == Bound::Greater ? "> " : ">= ") +
+                  format_number(b.v) + " (got " + show(n) + ")");
+      return def;
+    }
+    return v;
+  }
+  int integer(const std::string& key, int def, int min) {
+    if (!has(key)) return def;
+    const YAML::Node n = get(key);
+    int v = 0;
+    if (!n.IsScalar() || !YAML::convert<int>::decode(n, v)) {
+      r_.fail(n, join(key), "must be an integer (got " + show(n) + ")");
+      return def;
+    }
+    if (v < min) {
+      r_.fail(n, join(key), "must be >= " + std::to_string(min) + " (got " + show(n) + ")");
+      return def;
+    }
+    return v;
+  }
+  std::string text(const std::string& key, const std::string& def,
+                   const std::vector<std::string>& choices = {}) {
+    if (!has(key)) return def;
+    const YAML::Node n = get(key);
+    if (!n.IsScalar()) {
+      r_.fail(n, join(key), "must be a string (got " + show(n) + ")");
+      return def;
+    }
+    const std::string v = n.Scalar();
+    if (!choices.empty() && std::find(choices.begin(), choices.end(), v) == choices.end()) {
+      std::string list;
+      for (const auto& c : choices) list += (list.empty() ? "" : " | ") + c;
+      r_.fail(n, join(key), "must be one of " + list + " (got " + v + ")");
+      return def;
+    }
+    return v;
+  }
+  template <int N>
+  Eigen::Matrix<double, N, 1> vec(const std::string& key, Eigen::Matrix<double, N, 1> def,
+                                  Bound b = any) {
+    if (!has(key)) return def;
+    const YAML::Node n = get(key);
+    if (!n.IsSequence() || n.size() != size_t(N)) {
+      r_.fail(n, join(key), "must be a list of " + std::to_string(N) + " numbers (got " +
+                                show(n) + ")");
+      return def;
+    }
+    Eigen::Matrix<double, N, 1> v;
+    for (int i = 0; i < N; ++i)
+      v(i) = to_number(n[i], join(key) + "." + std::to_string(i), def(i), b);
+    return v;
+  }
+  void require(const std::string& key) {
+    if (node_ && !has(key)) r_.fail(node_, join(key), "is required");
+  }
+
+ private:
+  Reader& r_;
+  YAML::Node node_;
+  std::string path_;
+};
+
+std::string resolve_path(const Reader& r, const std::string& file) {
+  fs::path p(file);
+  if (p.is_relative()) p = fs::path(r.base_dir) / p;
+  return fs::absolute(p).lexically_normal().string();
+}
+
+/// Strictly increasing times, the first at 0 (when first_zero).
+bool check_times(Section& s, const YAML::Node& n, const std::string& path,
+                 const std::vector<double>& t, bool first_zero) {
+  for (size_t k = 1; k < t.size(); ++k)
+    if (!(t[k] > t[k - 1])) {
+      s.reader().fail(n, path,
+                      "times must increase strictly (row " + std::to_string(k + 1) + ": " +
+                          format_number(t[k]) + " after " + format_number(t[k - 1]) + ")");
+      return false;
+    }
+  if (first_zero && !t.empty() && t.front() != 0.0) {
+    s.reader().fail(n, path, "must start at t = 0 (got " + format_number(t.front()) + ")");
+    return false;
+  }
+  return true;
+}
+
+/// Reads a CSV whose columns include `names`; returns the table's columns in that order.
+bool read_columns(Section& s, const std::string& key, const std::string& file,
+                  const std::vector<std::string>& names, std::vector<std::vector<double>>& cols) {
+  const YAML::Node n = s.get(key);
+  try {
+    const CsvTable t = read_csv(file);
+    cols.assign(names.size(), {});
+    for (size_t c = 0; c < names.size(); ++c) {
+      const int j = t.column(names[c]);
+      if (j < 0) {
+        s.reader().fail(n, s.join(key), "'" + file + "' has no column '" + names[c] + "'");
+        return false;
+      }
+      for (const auto& row : t.rows) cols[c].push_back(row[j]);
+    }
+    if (t.rows.size() < 2) {
+      s.reader().fail(n, s.join(key), "'" + file + "' needs at least 2 rows");
+      return false;
+    }
+    return true;
+  } catch (const std::exception& e) {
+    s.reader().fail(n, s.join(key), std::string("cannot be read: ") + e.what());
+    return false;
+  }
+}
+
+void read_manipulator(Reader& r, const YAML::Node& node, Manipulator& m) {
+  Section s(r, node, "manipulator",
+            {"base_side", "l1", "l2", "l3", "working_modes", "proximal", "distal", "platform",
+             "motor", "gravity"});
+  m.base_side = s.number("base_side", m.base_side, positive);
+  m.l1 = s.number("l1", m.l1, positive);
+  m.l2 = s.number("l2", m.l2, positive);
+  m.l3 = s.number("l3", m.l3, positive);
+  if (s.has("working_modes")) {
+    const Vec3 w = s.vec<3>("working_modes", Vec3(1, 1, 1));
+    for (int i = 0; i < 3; ++i) {
+      if (w(i) != 1.0 && w(i) != -1.0)
+        r.fail(s.get("working_modes")[i], "manipulator.working_modes." + std::to_string(i),
+               "must be 1 or -1 (got " + format_number(w(i)) + ")");
+      else
+        m.working_modes[i] = int(w(i));
+    }
+  }
+  for (auto [key, link] : {std::pair{"proximal", &m.proximal}, std::pair{"distal", &m.distal}}) {
+    Section l(r, s.get(key), s.join(key), {"mass", "com", "inertia"});
+    link->mass = l.number("mass", link->mass, positive);
+    link->com = l.number("com", link->com, non_negative);
+    link->inertia = l.number("inertia", link->inertia, non_negative);
+  }
+  Section p(r, s.get("platform"), s.join("platform"), {"mass", "inertia"});
+  m.platform_mass = p.number("mass", m.platform_mass, positive);
+  m.platform_inertia = p.number("inertia", m.platform_inertia, non_negative);
+  Section mo(r, s.get("motor"), s.join("motor"), {"inertia", "damping"});
+  m.motor_inertia = mo.number("inertia", m.motor_inertia, non_negative);
+  m.motor_damping = mo.number("damping", m.motor_damping, non_negative);
+  m.gravity = s.vec<2>("gravity", m.gravity);
+}
+
+void read_trajectory(Reader& r, const YAML::Node& node, TrajectoryConfig& t) {
+  Section s(r, node, "trajectory",
+            {"type", "duration", "center", "radius", "start_angle", "turns", "phi", "from", "to",
+             "points", "file"});
+  t.type = s.text("type", t.type, {"circle", "line", "waypoints", "csv"});
+  t.duration = s.number("duration", t.duration, positive);
+  auto forbid = [&](std::initializer_list<const char*> keys) {
+    for (const char* k : keys)
+      if (s.has(k)) r.fail(s.get(k), s.join(k), "does not apply to a " + t.type + " trajectory");
+  };
+  if (t.type == "circle") {
+    forbid({"from", "to", "points", "file"});
+    t.center = s.vec<2>("center", t.center);
+    t.radius = s.number("radius", t.radius, positive);
+    t.start_angle = s.number("start_angle", t.start_angle);
+    t.turns = s.number("turns", t.turns);
+    t.phi = s.number("phi", t.phi);
+  } else if (t.type == "line") {
+    forbid({"center", "radius", "start_angle", "turns", "phi", "points", "file"});
+    s.require("from");
+    s.require("to");
+    t.from = s.vec<3>("from", t.from);
+    t.to = s.vec<3>("to", t.to);
+  } else if (t.type == "waypoints") {
+    forbid({"center", "radius", "start_angle", "turns", "phi", "from", "to", "file"});
+    s.require("points");
+    const YAML::Node pts = s.get("points");
+    if (!pts) return;
+    if (!pts.IsSequence() || pts.size() == 0) {
+      r.fail(pts, s.join("points"), "must be a non-empty list of [t, x, y, phi] rows");
+      return;
+    }
+    for (size_t k = 0; k < pts.size(); ++k) {
+      const std::string path = s.join("points") + "." + std::to_string(k);
+      if (!pts[k].IsSequence() || pts[k].size() != 4) {
+        r.fail(pts[k], path, "must be [t, x, y, phi] (got " + show(pts[k]) + ")");
+        return;
+      }
+      double v[4];
+      for (int i = 0; i < 4; ++i) v[i] = s.to_number(pts[k][i], path, 0.0, any);
+      t.times.push_back(v[0]);
+      t.poses.emplace_back(v[1], v[2], v[3]);
+    }
+    if (check_times(s, pts, s.join("points"), t.times, true) && t.times.back() > t.duration)
+      r.fail(pts, s.join("points"),
+             "last time " + format_number(t.times.back()) + " s is after the duration " +
+                 format_number(t.duration) + " s");
+  } else {
+    forbid({"center", "radius", "start_angle", "turns", "phi", "from", "to", "points"});
+    s.require("file");
+    if (!s.has("file")) return;
+    t.file = resolve_path(r, s.text("file", ""));
+    std::vector<std::vector<double>> cols;
+    if (!read_columns(s, "file", t.file, {"t", "x", "y", "phi"}, cols)) return;
+    t.times = cols[0];
+    for (size_t k = 0; k < cols[0].size(); ++k) t.poses.emplace_back(cols[1][k], cols[2][k], cols[3][k]);
+    check_times(s, s.get("file"), s.join("file"), t.times, true);
+  }
+}
+
+void read_simulation(Reader& r, const YAML::Node& node, SimulationSettings& sim,
+                     double duration) {
+  Section s(r, node, "simulation",
+            {"integrator", "rtol", "atol", "step", "max_step", "output_dt", "control_dt"});
+  const std::string name =
+      s.text("integrator", integrator_name(sim.integrator), {"rkf45", "cvode-adams", "cvode-bdf", "rk4"});
+  sim.integrator = name == "cvode-adams" ? IntegratorKind::CvodeAdams
+                   : name == "cvode-bdf" ? IntegratorKind::CvodeBdf
+                   : name == "rk4"       ? IntegratorKind::Rk4
+                                         : IntegratorKind::Rkf45;
+  sim.rtol = s.number("rtol", sim.rtol, positive);
+  sim.atol = s.number("atol", sim.atol, positive);
+  sim.step = s.number("step", sim.step, positive);
+  sim.max_step = s.number("max_step", sim.max_step, positive);
+  sim.output_dt = s.number("output_dt", sim.output_dt, positive);
+  sim.control_dt = s.number("control_dt", sim.control_dt, non_negative);
+  if (sim.output_dt > duration)
+    r.fail(s.get("output_dt"), s.join("output_dt"),
+           "is longer than the trajectory's duration (got " + format_number(sim.output_dt) +
+               " > " + format_number(duration) + ")");
+  if (sim.control_dt > duration)
+    r.fail(s.get("control_dt"), s.join("control_dt"),
+           "is longer than the trajectory's duration (got " + format_number(sim.control_dt) +
+               " > " + format_number(duration) + ")");
+}
+
+void read_breakpoints(Section& s, const std::string& key, Breakpoints& b) {
+  if (!s.has(key)) return;
+  const Vec2 v = s.vec<2>(key, Vec2(b.s1, b.s2));
+  if (!(0.0 < v(0) && v(0) < v(1) && v(1) < 1.0)) {
+    s.reader().fail(s.get(key), s.join(key),
+                    "must satisfy 0 < S1 < S2 < 1 (got [" + format_number(v(0)) + ", " +
+                        format_number(v(1)) + "])");
+    return;
+  }
+  b = {v(0), v(1)};
+}
+
+void read_torque(Reader& r, Section& parent, TorqueConfig& t) {
+  Section s(r, parent.get("torque"), parent.join("torque"),
+            {"type", "offset", "amplitude", "frequency", "phase", "file"});
+  t.type = s.text("type", t.type, {"sine", "csv"});
+  if (t.type == "sine") {
+    t.offset = s.vec<3>("offset", t.offset);
+    t.amplitude = s.vec<3>("amplitude", t.amplitude);
+    t.frequency = s.vec<3>("frequency", t.frequency, non_negative);
+    t.phase = s.vec<3>("phase", t.phase);
+    if (s.has("file")) r.fail(s.get("file"), s.join("file"), "does not apply to sine torques");
+  } else {
+    for (const char* k : {"offset", "amplitude", "frequency", "phase"})
+      if (s.has(k)) r.fail(s.get(k), s.join(k), "does not apply to csv torques");
+    s.require("file");
+    if (!s.has("file")) return;
+    t.file = resolve_path(r, s.text("file", ""));
+    std::vector<std::vector<double>> cols;
+    if (!read_columns(s, "file", t.file, {"t", "tau1", "tau2", "tau3"}, cols)) return;
+    t.times = cols[0];
+    for (size_t k = 0; k < cols[0].size(); ++k) t.torques.emplace_back(cols[1][k], cols[2][k], cols[3][k]);
+    check_times(s, s.get("file"), s.join("file"), t.times, false);
+  }
+}
+
+void read_controller(Reader& r, const YAML::Node& node, const std::string& path,
+                     ControllerConfig& c) {
+  const std::vector<std::string> common{"name", "type", "torque_limit"};
+  std::string type;
+  if (node.IsMap() && node["type"] && node["type"].IsScalar()) type = node["type"].Scalar();
+  std::vector<std::string> keys = common;
+  if (type == "pd") keys.insert(keys.end(), {"kp", "kd"});
+  else if (type == "fuzzy_pd") keys.insert(keys.end(), {"kp", "kd", "scaling", "breakpoints", "inference"});
+  else if (type == "open_loop") keys.insert(keys.end(), {"torque"});
+  else keys.insert(keys.end(), {"kp", "kd", "scaling", "breakpoints", "inference", "torque"});
+  Section s(r, node, path, keys);
+  s.require("name");
+  s.require("type");
+  c.name = s.text("name", "");
+  if (s.has("name")) {
+    const bool safe = !c.name.empty() && c.name.find_first_not_of(
+        "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") == std::string::npos &&
+        c.name != "." && c.name != "..";
+    if (!safe) r.fail(s.get("name"), s.join("name"), "must be letters, digits, '_', '-' or '.' (it names a folder; got '" + c.name + "')");
+  }
+  c.type = s.text("type", "", {"pd", "fuzzy_pd", "open_loop"});
+  c.torque_limit = s.number("torque_limit", 0.0, non_negative);
+  if (c.type == "pd" || c.type == "fuzzy_pd") {
+    c.kp = s.number("kp", c.kp, c.type == "fuzzy_pd" ? positive : non_negative);
+    c.kd = s.number("kd", c.kd, non_negative);
+  }
+  if (c.type == "fuzzy_pd") {
+    const YAML::Node sc = s.get("scaling");
+    if (sc && sc.IsScalar() && sc.Scalar() == "auto") {
+      c.scaling_auto = true;
+    } else {
+      if (sc && !sc.IsMap())
+        r.fail(sc, s.join("scaling"), "must be 'auto' or {se, sce, su} (got " + show(sc) + ")");
+      Section f(r, sc && sc.IsMap() ? sc : YAML::Node(), s.join("scaling"), {"se", "sce", "su"});
+      c.scaling.se = f.number("se", c.scaling.se, positive);
+      c.scaling.sce = f.number("sce", c.scaling.sce, positive);
+      c.scaling.su = f.number("su", c.scaling.su, positive);
+    }
+    Section b(r, s.get("breakpoints"), s.join("breakpoints"), {"error", "rate"});
+    read_breakpoints(b, "error", c.error);
+    read_breakpoints(b, "rate", c.rate);
+    Section inf(r, s.get("inference"), s.join("inference"), {"method", "samples"});
+    c.inference = inf.text("method", "min-max", {"min-max", "product-sum"}) == "product-sum"
+                      ? Inference::ProductSum
+                      : Inference::MinMax;
+    c.samples = inf.integer("samples", 0, 0);
+    if (c.samples == 1)
+      r.fail(inf.get("samples"), inf.join("samples"), "must be 0 (exact) or >= 2 (got 1)");
+  }
+  if (c.type == "open_loop") {
+    s.require("torque");
+    read_torque(r, s, c.torque);
+  }
+}
+
+void read_tuning(Reader& r, const YAML::Node& node, TuningConfig& t) {
+  Section s(r, node, "tuning",
+            {"controller", "algorithm", "population", "generations", "elite",
+             "crossover_fraction", "crossover_ratio", "bits", "penalty", "torque_bound", "seed",
+             "threads"});
+  t.controller = s.text("controller", t.controller);
+  t.algorithm = s.text("algorithm", t.algorithm,
+                       {"ga", "isres", "esch", "crs2", "direct-l", "direct", "mlsl", "stogo"});
+  t.population = s.integer("population", t.population, 2);
+  t.generations = s.integer("generations", t.generations, 1);
+  t.elite = s.integer("elite", t.elite, 0);
+  if (t.elite >= t.population)
+    r.fail(s.get("elite"), s.join("elite"), "must be smaller than the population");
+  t.crossover_fraction = s.number("crossover_fraction", t.crossover_fraction, non_negative);
+  if (t.crossover_fraction > 1.0)
+    r.fail(s.get("crossover_fraction"), s.join("crossover_fraction"),
+           "must be <= 1 (got " + format_number(t.crossover_fraction) + ")");
+  t.crossover_ratio = s.number("crossover_ratio", t.crossover_ratio, positive);
+  t.bits = s.integer("bits", t.bits, 0);
+  if (t.bits > 30) r.fail(s.get("bits"), s.join("bits"), "must be <= 30");
+  Section p(r, s.get("penalty"), s.join("penalty"), {"initial", "factor"});
+  t.penalty_initial = p.number("initial", t.penalty_initial, positive);
+  t.penalty_factor = p.number("factor", t.penalty_factor, positive);
+  if (s.has("torque_bound")) {
+    const YAML::Node b = s.get("torque_bound");
+    if (b.IsScalar() && b.Scalar() == "pd") {
+      t.torque_bound_pd = true;
+    } else {
+      t.torque_bound_pd = false;
+      t.torque_bound = s.number("torque_bound", 0.0, positive);
+    }
+  }
+  t.seed = s.integer("seed", t.seed, 0);
+  t.threads = s.integer("threads", t.threads, 0);
+}
+
+/// Applies "a.b.0.c=VALUE" to the document.
+void apply_override(Reader& r, YAML::Node& root, const std::string& spec) {
+  const size_t eq = spec.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    r.errors.push_back("--set " + spec + ": expected KEY=VALUE");
+    return;
+  }
+  const std::string path = spec.substr(0, eq), text = spec.substr(eq + 1);
+  r.overrides.emplace_back(path, text);
+  YAML::Node value;
+  try {
+    value = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    r.errors.push_back("--set " + spec + ": the value is not valid YAML (" + e.msg + ")");
+    return;
+  }
+  std::vector<std::string> parts;
+  std::stringstream ss(path);
+  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  YAML::Node node = root;
+  for (size_t k = 0; k < parts.size(); ++k) {
+    const std::string& key = parts[k];
+    const bool last = k + 1 == parts.size();
+    if (node.IsSequence()) {
+      char* end = nullptr;
+      const long i = std::strtol(key.c_str(), &end, 10);
+      if (key.empty() || *end != '\0' || i < 0 || size_t(i) >= node.size()) {
+        r.errors.push_back("--set " + spec + ": '" + key + "' is not an index of the " +
+                           std::to_string(node.size()) + "-element list");
+        return;
+      }
+      if (last) {
+        node[size_t(i)] = value;
+        return;
+      }
+      node.reset(node[size_t(i)]);
+    } else {
+      if (!node.IsMap() && !node.IsNull()) {
+        r.errors.push_back("--set " + spec + ": '" + parts[k - 1] + "' holds a value, not keys");
+        return;
+      }
+      if (last) {
+        node[key] = value;
+        return;
+      }
+      YAML::Node child = node[key];
+      if (!child) {
+        node[key] = YAML::Node(YAML::NodeType::Map);
+        child = node[key];
+      }
+      node.reset(child);
+    }
+  }
+}
+
+}  // namespace
+
+const char* integrator_name(IntegratorKind k) {
+  switch (k) {
+    case IntegratorKind::CvodeAdams: return "cvode-adams";
+    case IntegratorKind::CvodeBdf: return "cvode-bdf";
+    case IntegratorKind::Rk4: return "rk4";
+    default: return "rkf45";
+  }
+}
+
+Config parse_config(const std::string& text, const std::string& source,
+                    const std::string& base_dir, const std::vector<std::string>& overrides) {
+  Reader r{source, base_dir, {}, {}};
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError({source + ":" + std::to_string(e.mark.line + 1) + ":" +
+                       std::to_string(e.mark.column + 1) + ": not valid YAML: " + e.msg});
+  }
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  for (const auto& o : overrides) apply_override(r, root, o);
+  if (!r.errors.empty()) throw ConfigError(r.errors);
+
+  Config c;
+  Section top(r, root, "", {"manipulator", "trajectory", "simulation", "controllers", "tuning", "output"});
+  if (!root.IsMap()) throw ConfigError(r.errors);
+  read_manipulator(r, top.get("manipulator"), c.manipulator);
+  read_trajectory(r, top.get("trajectory"), c.trajectory);
+  read_simulation(r, top.get("simulation"), c.simulation, c.trajectory.duration);
+  if (const YAML::Node list = top.get("controllers")) {
+    if (!list.IsSequence()) {
+      r.fail(list, "controllers", "must be a list of controllers (got " + show(list) + ")");
+    } else {
+      for (size_t k = 0; k < list.size(); ++k) {
+        ControllerConfig cc;
+        read_controller(r, list[k], "controllers." + std::to_string(k), cc);
+        for (const auto& other : c.controllers)
+          if (!cc.name.empty() && other.name == cc.name)
+            r.fail(list[k]["name"], "controllers." + std::to_string(k) + ".name",
+                   "repeats the name '" + cc.name + "'");
+        c.controllers.push_back(cc);
+      }
+    }
+  }
+  read_tuning(r, top.get("tuning"), c.tuning);
+  Section out(r, top.get("output"), "output", {"dir"});
+  c.output_dir = out.text("dir", c.output_dir);
+  if (!r.errors.empty()) throw ConfigError(r.errors);
+
+  // The start pose must close the loops, and the whole path stay reachable and regular.
+  const auto trajectory = make_trajectory(c.trajectory);
+  const TrajectoryCheck check =
+      check_trajectory(c.manipulator, *trajectory,
+                       std::min(c.simulation.output_dt, c.trajectory.duration / 1000.0));
+  if (!check.ok) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "at t=%.6g s, pose (%.6g, %.6g, %.6g): ", check.t,
+                  check.p(0), check.p(1), check.p(2));
+    r.fail(top.get("trajectory"), "trajectory", buf + check.reason);
+    throw ConfigError(r.errors);
+  }
+  return c;
+}
+
+Config load_config_file(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError({path + ": cannot open the config file"});
+  std::stringstream ss;
+  ss << in.rdbuf();
+  fs::path dir = fs::path(path).parent_path();
+  if (dir.empty()) dir = ".";
+  return parse_config(ss.str(), path, dir.string(), overrides);
+}
+
+Config load_default_config(const std::vector<std::string>& overrides) {
+  return parse_config(embedded_config_text(), "<embedded paper.yaml>", ".", overrides);
+}
+
+}  // namespace rrr

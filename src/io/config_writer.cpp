@@ -1,0 +1,174 @@
+// The fully resolved config as YAML (interface.md: re-running it gives the same files).
+#include <yaml-cpp/yaml.h>
+
+#include "rrr/io/config.hpp"
+#include "rrr/io/csv.hpp"
+
+namespace rrr {
+namespace {
+
+YAML::Emitter& num(YAML::Emitter& e, double v) { return e << format_number(v); }
+
+template <typename V>
+void list(YAML::Emitter& e, const V& v) {
+  e << YAML::Flow << YAML::BeginSeq;
+  for (int i = 0; i < int(v.size()); ++i) num(e, v(i));
+  e << YAML::EndSeq;
+}
+
+void link(YAML::Emitter& e, const char* key, const LinkInertia& l) {
+  e << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap;
+  e << YAML::Key << "mass" << YAML::Value;
+  num(e, l.mass) << YAML::Key << "com" << YAML::Value;
+  num(e, l.com) << YAML::Key << "inertia" << YAML::Value;
+  num(e, l.inertia) << YAML::EndMap;
+}
+
+void kv(YAML::Emitter& e, const char* key, double v) {
+  e << YAML::Key << key << YAML::Value;
+  num(e, v);
+}
+
+}  // namespace
+
+std::string resolved_config_yaml(const Config& c) {
+  YAML::Emitter e;
+  e << YAML::BeginMap;
+  const Manipulator& m = c.manipulator;
+  e << YAML::Key << "manipulator" << YAML::Value << YAML::BeginMap;
+  kv(e, "base_side", m.base_side);
+  kv(e, "l1", m.l1);
+  kv(e, "l2", m.l2);
+  kv(e, "l3", m.l3);
+  e << YAML::Key << "working_modes" << YAML::Value << YAML::Flow << YAML::BeginSeq
+    << m.working_modes[0] << m.working_modes[1] << m.working_modes[2] << YAML::EndSeq;
+  link(e, "proximal", m.proximal);
+  link(e, "distal", m.distal);
+  e << YAML::Key << "platform" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  kv(e, "mass", m.platform_mass);
+  kv(e, "inertia", m.platform_inertia);
+  e << YAML::EndMap << YAML::Key << "motor" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  kv(e, "inertia", m.motor_inertia);
+  kv(e, "damping", m.motor_damping);
+  e << YAML::EndMap << YAML::Key << "gravity" << YAML::Value;
+  list(e, m.gravity);
+  e << YAML::EndMap;
+
+  const TrajectoryConfig& t = c.trajectory;
+  e << YAML::Key << "trajectory" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "type" << YAML::Value << t.type;
+  kv(e, "duration", t.duration);
+  if (t.type == "circle") {
+    e << YAML::Key << "center" << YAML::Value;
+    list(e, t.center);
+    kv(e, "radius", t.radius);
+    kv(e, "start_angle", t.start_angle);
+    kv(e, "turns", t.turns);
+    kv(e, "phi", t.phi);
+  } else if (t.type == "line") {
+    e << YAML::Key << "from" << YAML::Value;
+    list(e, t.from);
+    e << YAML::Key << "to" << YAML::Value;
+    list(e, t.to);
+  } else if (t.type == "waypoints") {
+    e << YAML::Key << "points" << YAML::Value << YAML::BeginSeq;
+    for (size_t k = 0; k < t.times.size(); ++k)
+      list(e, Eigen::Vector4d(t.times[k], t.poses[k](0), t.poses[k](1), t.poses[k](2)));
+    e << YAML::EndSeq;
+  } else {
+    e << YAML::Key << "file" << YAML::Value << t.file;
+  }
+  e << YAML::EndMap;
+
+  const SimulationSettings& s = c.simulation;
+  e << YAML::Key << "simulation" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "integrator" << YAML::Value << integrator_name(s.integrator);
+  kv(e, "rtol", s.rtol);
+  kv(e, "atol", s.atol);
+  kv(e, "step", s.step);
+  kv(e, "max_step", s.max_step);
+  kv(e, "output_dt", s.output_dt);
+  kv(e, "control_dt", s.control_dt);
+  e << YAML::EndMap;
+
+  e << YAML::Key << "controllers" << YAML::Value << YAML::BeginSeq;
+  for (const ControllerConfig& k : c.controllers) {
+    e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << k.name;
+    e << YAML::Key << "type" << YAML::Value << k.type;
+    if (k.type == "pd" || k.type == "fuzzy_pd") {
+      kv(e, "kp", k.kp);
+      kv(e, "kd", k.kd);
+    }
+    if (k.type == "fuzzy_pd") {
+      e << YAML::Key << "scaling" << YAML::Value;
+      if (k.scaling_auto) {
+        e << "auto";
+      } else {
+        e << YAML::Flow << YAML::BeginMap;
+        kv(e, "se", k.scaling.se);
+        kv(e, "sce", k.scaling.sce);
+        kv(e, "su", k.scaling.su);
+        e << YAML::EndMap;
+      }
+      e << YAML::Key << "breakpoints" << YAML::Value << YAML::Flow << YAML::BeginMap
+        << YAML::Key << "error" << YAML::Value;
+      list(e, Vec2(k.error.s1, k.error.s2));
+      e << YAML::Key << "rate" << YAML::Value;
+      list(e, Vec2(k.rate.s1, k.rate.s2));
+      e << YAML::EndMap;
+      e << YAML::Key << "inference" << YAML::Value << YAML::Flow << YAML::BeginMap
+        << YAML::Key << "method" << YAML::Value
+        << (k.inference == Inference::ProductSum ? "product-sum" : "min-max") << YAML::Key
+        << "samples" << YAML::Value << k.samples << YAML::EndMap;
+    }
+    if (k.type == "open_loop") {
+      e << YAML::Key << "torque" << YAML::Value << YAML::BeginMap;
+      e << YAML::Key << "type" << YAML::Value << k.torque.type;
+      if (k.torque.type == "sine") {
+        e << YAML::Key << "offset" << YAML::Value;
+        list(e, k.torque.offset);
+        e << YAML::Key << "amplitude" << YAML::Value;
+        list(e, k.torque.amplitude);
+        e << YAML::Key << "frequency" << YAML::Value;
+        list(e, k.torque.frequency);
+        e << YAML::Key << "phase" << YAML::Value;
+        list(e, k.torque.phase);
+      } else {
+        e << YAML::Key << "file" << YAML::Value << k.torque.file;
+      }
+      e << YAML::EndMap;
+    }
+    if (k.torque_limit > 0.0) kv(e, "torque_limit", k.torque_limit);
+    e << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+
+  const TuningConfig& g = c.tuning;
+  e << YAML::Key << "tuning" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "controller" << YAML::Value << g.controller;
+  e << YAML::Key << "algorithm" << YAML::Value << g.algorithm;
+  e << YAML::Key << "population" << YAML::Value << g.population;
+  e << YAML::Key << "generations" << YAML::Value << g.generations;
+  e << YAML::Key << "elite" << YAML::Value << g.elite;
+  kv(e, "crossover_fraction", g.crossover_fraction);
+  kv(e, "crossover_ratio", g.crossover_ratio);
+  e << YAML::Key << "bits" << YAML::Value << g.bits;
+  e << YAML::Key << "penalty" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  kv(e, "initial", g.penalty_initial);
+  kv(e, "factor", g.penalty_factor);
+  e << YAML::EndMap << YAML::Key << "torque_bound" << YAML::Value;
+  if (g.torque_bound_pd)
+    e << "pd";
+  else
+    num(e, g.torque_bound);
+  e << YAML::Key << "seed" << YAML::Value << g.seed;
+  e << YAML::Key << "threads" << YAML::Value << g.threads;
+  e << YAML::EndMap;
+
+  e << YAML::Key << "output" << YAML::Value << YAML::BeginMap << YAML::Key << "dir"
+    << YAML::Value << c.output_dir << YAML::EndMap;
+  e << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+}  // namespace rrr

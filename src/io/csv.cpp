@@ -1,0 +1,82 @@
+#include "rrr/io/csv.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace rrr {
+
+int CsvTable::column(const std::string& name) const {
+  for (size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return int(i);
+  return -1;
+}
+
+namespace {
+std::string trim(const std::string& s) {
+  const size_t a = s.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return "";
+  return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
+}
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) out.push_back(trim(cell));
+  if (!line.empty() && line.back() == ',') out.push_back("");
+  return out;
+}
+}  // namespace
+
+CsvTable read_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open the file");
+  CsvTable t;
+  std::string line;
+  int lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (trim(line).empty() || trim(line)[0] == '#') continue;
+    if (t.header.empty()) {
+      t.header = split(line);
+      continue;
+    }
+    const auto cells = split(line);
+    if (cells.size() != t.header.size())
+      throw std::runtime_error(path + ":" + std::to_string(lineno) + ": expected " +
+                               std::to_string(t.header.size()) + " columns, got " +
+                               std::to_string(cells.size()));
+    std::vector<double> row;
+    for (const auto& c : cells) {
+      char* end = nullptr;
+      const double v = std::strtod(c.c_str(), &end);
+      if (c.empty() || *end != '\0' || !std::isfinite(v))
+        throw std::runtime_error(path + ":" + std::to_string(lineno) + ": '" + c +
+                                 "' is not a finite number");
+      row.push_back(v);
+    }
+    t.rows.push_back(std::move(row));
+  }
+  if (t.header.empty()) throw std::runtime_error(path + ": the file is empty");
+  return t;
+}
+
+std::string format_number(double v) {
+  char buf[32];
+  for (int precision = 15; precision <= 17; ++precision) {
+    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+}  // namespace rrr

@@ -1,0 +1,44 @@
+#include "rrr/io/factory.hpp"
+
+#include <stdexcept>
+
+namespace rrr {
+
+std::unique_ptr<Trajectory> make_trajectory(const TrajectoryConfig& t) {
+  if (t.type == "circle")
+    return std::make_unique<CircleTrajectory>(t.duration, t.center, t.radius, t.start_angle,
+                                              t.turns, t.phi);
+  if (t.type == "line") return std::make_unique<LineTrajectory>(t.duration, t.from, t.to);
+  if (t.type == "waypoints")
+    return std::make_unique<WaypointTrajectory>(t.duration, t.times, t.poses);
+  if (t.type == "csv") return std::make_unique<SplineTrajectory>(t.duration, t.times, t.poses);
+  throw std::invalid_argument("unknown trajectory type " + t.type);
+}
+
+Fis make_fis(const ControllerConfig& c) {
+  const Defuzzifier d = c.samples > 1 ? Defuzzifier{CentroidRule::Discrete, c.samples}
+                                      : Defuzzifier{CentroidRule::Exact, 0};
+  return make_fuzzy_pd_fis(c.error, c.rate, c.inference, d);
+}
+
+ControlLaw make_control_law(const ControllerConfig& c) {
+  std::array<std::unique_ptr<ActuatorController>, 3> axes;
+  for (int i = 0; i < 3; ++i) {
+    if (c.type == "pd") {
+      axes[i] = std::make_unique<PdController>(c.kp, c.kd);
+    } else if (c.type == "fuzzy_pd") {
+      if (c.scaling_auto) throw std::logic_error("scaling: auto must be resolved by level 1");
+      axes[i] = std::make_unique<FuzzyPdController>(c.scaling, make_fis(c));
+    } else if (c.torque.type == "sine") {
+      axes[i] = std::make_unique<SineTorque>(c.torque.offset(i), c.torque.amplitude(i),
+                                             c.torque.frequency(i), c.torque.phase(i));
+    } else {
+      std::vector<double> tau;
+      for (const Vec3& v : c.torque.torques) tau.push_back(v(i));
+      axes[i] = std::make_unique<TabulatedTorque>(c.torque.times, tau);
+    }
+  }
+  return ControlLaw(std::move(axes), c.torque_limit, c.type == "fuzzy_pd");
+}
+
+}  // namespace rrr

@@ -1,0 +1,112 @@
+#include "rrr/model/dynamics.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+namespace rrr {
+
+TwistMap twist_map(const Manipulator& m, const Configuration& c) {
+  TwistMap N;
+  N.K = jacobian_x(m, c).inverse() * jacobian_q_diagonal(m, c).asDiagonal();
+  for (int i = 0; i < 3; ++i) {
+    const Vec2 t = u_prime(c.beta(i));
+    // dC_i = dP - l3 dphi u'(Phi_i), dE_i = l1 dtheta_i u'(theta_i)
+    Mat23 JC = N.K.topRows<2>() - m.l3 * u_prime(c.Phi(i)) * N.K.row(2);
+    Mat23 JE = Mat23::Zero();
+    JE.col(i) = m.l1 * u_prime(c.q(i));
+    // dbeta_i = u'(beta_i) . (dC_i - dE_i) / l2
+    N.distal_angular[i] = t.transpose() * (JC - JE) / m.l2;
+    // v_i = dE_i + r2 dbeta_i u'(beta_i)
+    N.distal_com[i] = JE + m.distal.com * t * N.distal_angular[i];
+  }
+  return N;
+}
+
+DynamicsTerms dynamics_terms(const Manipulator& m, const Configuration& c, const Vec3& dq) {
+  const TwistMap N = twist_map(m, c);
+  const Mat3 Jx = jacobian_x(m, c);
+  const Pose dp = N.K * dq;
+  const double dphi = dp.z();
+  const double m1 = m.proximal.mass, m2 = m.distal.mass, m3 = m.platform_mass;
+  const double I2 = m.distal.inertia, I3 = m.platform_inertia;
+  const double r1 = m.proximal.com, r2 = m.distal.com;
+
+  DynamicsTerms d;
+  // Proximal links: fixed-axis rotation, inertia about O_i, no velocity-product term.
+  d.M.diagonal().setConstant(m1 * r1 * r1 + m.proximal.inertia + m.motor_inertia);
+
+  // Velocity-product ("bias") accelerations dN dq: the accelerations when ddq = 0.
+  // Second derivative of the closures n_i . (dC_i - dE_i) = 0:
+  //   J_x ddp = J_q ddq - l2 dbeta_i^2 - l3 dphi^2 n_i . u(Phi_i) - l1 dtheta_i^2 cos(beta_i - theta_i)
+  Vec3 dbeta, closure_bias;
+  for (int i = 0; i < 3; ++i) {
+    dbeta(i) = N.distal_angular[i] * dq;
+    closure_bias(i) = -m.l2 * dbeta(i) * dbeta(i) -
+                      m.l3 * dphi * dphi * c.n[i].dot(u(c.Phi(i))) -
+                      m.l1 * dq(i) * dq(i) * std::cos(c.beta(i) - c.q(i));
+  }
+  const Pose ddp_bias = Jx.inverse() * closure_bias;
+  const Vec2 ddP_bias = ddp_bias.head<2>();
+
+  for (int i = 0; i < 3; ++i) {
+    const Vec2 t = u_prime(c.beta(i));
+    const Vec2 ddC = ddP_bias - m.l3 * ddp_bias.z() * u_prime(c.Phi(i)) +
+                     m.l3 * dphi * dphi * u(c.Phi(i));
+    const Vec2 ddE = -m.l1 * dq(i) * dq(i) * u(c.q(i));
+    const double ddbeta = t.dot(ddC - ddE) / m.l2;
+    const Vec2 a = ddE + r2 * ddbeta * t - r2 * dbeta(i) * dbeta(i) * c.n[i];
+
+    const Mat23& Jv = N.distal_com[i];
+    const RowVec3& Jw = N.distal_angular[i];
+    d.M += m2 * Jv.transpose() * Jv + I2 * Jw.transpose() * Jw;
+    d.Cdq += m2 * Jv.transpose() * a + I2 * Jw.transpose() * ddbeta;
+    d.G -= m2 * Jv.transpose() * m.gravity;
+    d.G(i) -= m1 * r1 * m.gravity.dot(u_prime(c.q(i)));
+  }
+  const Mat23 JP = N.platform_com();
+  const RowVec3 Jphi = N.platform_angular();
+  d.M += m3 * JP.transpose() * JP + I3 * Jphi.transpose() * Jphi;
+  d.Cdq += m3 * JP.transpose() * ddP_bias + I3 * Jphi.transpose() * ddp_bias.z();
+  d.G -= m3 * JP.transpose() * m.gravity;
+  return d;
+}
+
+Vec3 direct_dynamics(const Manipulator& m, const DynamicsTerms& d, const Vec3& dq,
+                     const Vec3& tau) {
+  return d.M.ldlt().solve(tau - d.Cdq - d.G - m.motor_damping * dq);
+}
+
+Vec3 inverse_dynamics(const Manipulator& m, const DynamicsTerms& d, const Vec3& dq,
+                      const Vec3& ddq) {
+  return d.M * ddq + d.Cdq + d.G + m.motor_damping * dq;
+}
+
+double kinetic_energy(const Manipulator& m, const Configuration& c, const Vec3& dq) {
+  const Pose dp = platform_rates(m, c, dq);
+  const Vec2 dP = dp.head<2>();
+  const double dphi = dp.z();
+  double T = 0.5 * m.platform_mass * dP.squaredNorm() + 0.5 * m.platform_inertia * dphi * dphi;
+  const double Ip = m.proximal.mass * m.proximal.com * m.proximal.com + m.proximal.inertia +
+                    m.motor_inertia;
+  for (int i = 0; i < 3; ++i) {
+    const Vec2 dE = m.l1 * dq(i) * u_prime(c.q(i));
+    const Vec2 dC = dP - m.l3 * dphi * u_prime(c.Phi(i));
+    const double dbeta = u_prime(c.beta(i)).dot(dC - dE) / m.l2;
+    const Vec2 v = dE + m.distal.com * dbeta * u_prime(c.beta(i));
+    T += 0.5 * Ip * dq(i) * dq(i) + 0.5 * m.distal.mass * v.squaredNorm() +
+         0.5 * m.distal.inertia * dbeta * dbeta;
+  }
+  return T;
+}
+
+double potential_energy(const Manipulator& m, const Configuration& c) {
+  double V = -m.platform_mass * m.gravity.dot(c.p.head<2>());
+  for (int i = 0; i < 3; ++i) {
+    const Vec2 O = m.base_point(i);
+    V -= m.proximal.mass * m.gravity.dot(O + m.proximal.com * u(c.q(i)));
+    V -= m.distal.mass * m.gravity.dot(c.E[i] + m.distal.com * c.n[i]);
+  }
+  return V;
+}
+
+}  // namespace rrr

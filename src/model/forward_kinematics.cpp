@@ -1,0 +1,119 @@
+#include "rrr/model/forward_kinematics.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <complex>
+
+namespace rrr {
+
+NewtonResult forward_kinematics_newton(const Manipulator& m, const Vec3& q, const Pose& guess,
+                                       int max_iterations) {
+  std::array<Vec2, 3> E;
+  for (int i = 0; i < 3; ++i) E[i] = m.base_point(i) + m.l1 * u(q(i));
+  NewtonResult r;
+  r.p = guess;
+  for (r.iterations = 0; r.iterations <= max_iterations; ++r.iterations) {
+    Vec3 F, dist;
+    Mat3 J;  // dF/dp, row i = 2 (C_i - E_i)^T [I, -l3 u'(Phi_i)]
+    for (int i = 0; i < 3; ++i) {
+      const double Phi = platform_joint_angle(i, r.p.z());
+      const Vec2 d = Vec2(r.p.x(), r.p.y()) - m.l3 * u(Phi) - E[i];
+      dist(i) = d.norm();
+      F(i) = d.squaredNorm() - m.l2 * m.l2;
+      J.row(i) << 2.0 * d.x(), 2.0 * d.y(), -2.0 * m.l3 * d.dot(u_prime(Phi));
+    }
+    if ((dist.array() - m.l2).abs().maxCoeff() < kClosureTolerance) {
+      r.converged = r.p.allFinite();
+      return r;
+    }
+    if (r.iterations == max_iterations) break;
+    Eigen::PartialPivLU<Mat3> lu(J);
+    if (!(std::abs(J.determinant()) > 1e-300)) break;
+    r.p -= lu.solve(F);
+    if (!r.p.allFinite()) break;
+  }
+  r.converged = false;
+  return r;
+}
+
+namespace {
+
+/// H(phi) = |N(phi) - D(phi) A_1(phi)|^2 - l2^2 D(phi)^2 and the candidate centre N / D.
+struct SexticTerms {
+  double H = 0.0;
+  double D = 0.0;
+  Vec2 N = Vec2::Zero();
+};
+
+SexticTerms sextic_terms(const Manipulator& m, const std::array<Vec2, 3>& E, double phi) {
+  std::array<Vec2, 3> A;
+  for (int i = 0; i < 3; ++i) A[i] = E[i] + m.l3 * u(platform_joint_angle(i, phi));
+  // Radical lines: 2 (A_j - A_1) . P = |A_j|^2 - |A_1|^2, j = 2, 3.
+  Eigen::Matrix2d M;
+  M.row(0) = 2.0 * (A[1] - A[0]).transpose();
+  M.row(1) = 2.0 * (A[2] - A[0]).transpose();
+  const Vec2 rhs(A[1].squaredNorm() - A[0].squaredNorm(), A[2].squaredNorm() - A[0].squaredNorm());
+  Eigen::Matrix2d adj;
+  adj << M(1, 1), -M(0, 1), -M(1, 0), M(0, 0);
+  SexticTerms s;
+  s.D = M.determinant();
+  s.N = adj * rhs;
+  s.H = (s.N - s.D * A[0]).squaredNorm() - m.l2 * m.l2 * s.D * s.D;
+  return s;
+}
+
+}  // namespace
+
+std::vector<Pose> forward_kinematics_all(const Manipulator& m, const Vec3& q) {
+  std::array<Vec2, 3> E;
+  for (int i = 0; i < 3; ++i) E[i] = m.base_point(i) + m.l1 * u(q(i));
+
+  // Fourier coefficients of the degree-6 trigonometric polynomial H, exact (up to rounding)
+  // from 32 equally spaced samples since 32 > 2 * 6.
+  constexpr int kDegree = 6, kSamples = 32;
+  std::array<double, kSamples> H;
+  for (int k = 0; k < kSamples; ++k) H[k] = sextic_terms(m, E, 2.0 * kPi * k / kSamples).H;
+  std::array<std::complex<double>, 2 * kDegree + 1> a;  // a[n + 6] multiplies z^(n + 6)
+  double scale = 0.0;
+  for (int n = -kDegree; n <= kDegree; ++n) {
+    std::complex<double> c = 0.0;
+    for (int k = 0; k < kSamples; ++k)
+      c += H[k] * std::polar(1.0, -2.0 * kPi * n * k / kSamples);
+    a[n + kDegree] = c / double(kSamples);
+    scale = std::max(scale, std::abs(a[n + kDegree]));
+  }
+  int top = 2 * kDegree;
+  while (top > 0 && std::abs(a[top]) <= 1e-14 * scale) --top;
+
+  std::vector<Pose> solutions;
+  auto add_candidate = [&](double phi) {
+    const SexticTerms s = sextic_terms(m, E, phi);
+    if (std::abs(s.D) < 1e-14) return;
+    const Vec2 P = s.N / s.D;
+    const NewtonResult nr = forward_kinematics_newton(m, q, Pose(P.x(), P.y(), phi));
+    if (!nr.converged) return;
+    Pose p = nr.p;
+    p.z() = wrap_angle(p.z());
+    for (const Pose& other : solutions)
+      if ((other.head<2>() - p.head<2>()).norm() < 1e-8 &&
+          std::abs(wrap_angle(other.z() - p.z())) < 1e-8)
+        return;
+    solutions.push_back(p);
+  };
+
+  if (top > 0) {
+    // Companion matrix of the monic polynomial sum a_k z^k / a_top.
+    Eigen::MatrixXcd companion = Eigen::MatrixXcd::Zero(top, top);
+    for (int k = 0; k < top; ++k) companion(0, k) = -a[top - 1 - k] / a[top];
+    for (int k = 1; k < top; ++k) companion(k, k - 1) = 1.0;
+    Eigen::ComplexEigenSolver<Eigen::MatrixXcd> es(companion, false);
+    for (int k = 0; k < top; ++k) {
+      const std::complex<double> z = es.eigenvalues()(k);
+      // Real roots lie on |z| = 1; a double root (tangency) may sit slightly off it.
+      if (std::abs(std::abs(z) - 1.0) < 1e-3) add_candidate(std::arg(z));
+    }
+  }
+  return solutions;
+}
+
+}  // namespace rrr

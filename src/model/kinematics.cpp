@@ -1,0 +1,96 @@
+#include "rrr/model/kinematics.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+
+namespace rrr {
+
+InverseKinematics inverse_kinematics(const Manipulator& m, const Pose& p) {
+  InverseKinematics r;
+  for (int i = 0; i < 3; ++i) {
+    const double Phi = platform_joint_angle(i, p.z());
+    // d_i = C_i - O_i (Eq. 9-10)
+    const Vec2 d = Vec2(p.x(), p.y()) - m.l3 * u(Phi) - m.base_point(i);
+    const double dn = d.norm();
+    const double alpha = std::atan2(d.y(), d.x());
+    const double c = (m.l1 * m.l1 - m.l2 * m.l2 + dn * dn) / (2.0 * m.l1 * dn);
+    if (!(std::abs(c) <= 1.0)) {  // also catches dn = 0 (NaN)
+      r.unreachable_leg = i;
+      return r;
+    }
+    r.q(i) = alpha + m.working_modes[i] * std::acos(c);
+  }
+  return r;
+}
+
+Configuration configuration(const Manipulator& m, const Vec3& q, const Pose& p) {
+  Configuration c;
+  c.q = q;
+  c.p = p;
+  const Vec2 P(p.x(), p.y());
+  for (int i = 0; i < 3; ++i) {
+    c.Phi(i) = platform_joint_angle(i, p.z());
+    c.E[i] = m.base_point(i) + m.l1 * u(q(i));
+    c.C[i] = P - m.l3 * u(c.Phi(i));
+    const Vec2 d = c.C[i] - c.E[i];
+    c.beta(i) = std::atan2(d.y(), d.x());
+    c.n[i] = u(c.beta(i));
+  }
+  return c;
+}
+
+Vec3 closure_residual(const Manipulator& m, const Vec3& q, const Pose& p) {
+  Vec3 r;
+  const Vec2 P(p.x(), p.y());
+  for (int i = 0; i < 3; ++i) {
+    const Vec2 E = m.base_point(i) + m.l1 * u(q(i));
+    const Vec2 C = P - m.l3 * u(platform_joint_angle(i, p.z()));
+    r(i) = (C - E).norm() - m.l2;
+  }
+  return r;
+}
+
+Mat3 jacobian_x(const Manipulator& m, const Configuration& c) {
+  Mat3 J;
+  for (int i = 0; i < 3; ++i)
+    J.row(i) << c.n[i].x(), c.n[i].y(), -m.l3 * c.n[i].dot(u_prime(c.Phi(i)));
+  return J;
+}
+
+Vec3 jacobian_q_diagonal(const Manipulator& m, const Configuration& c) {
+  Vec3 d;
+  for (int i = 0; i < 3; ++i) d(i) = m.l1 * std::sin(c.beta(i) - c.q(i));
+  return d;
+}
+
+Vec3 elbow_angles(const Configuration& c) {
+  Vec3 g;
+  for (int i = 0; i < 3; ++i) g(i) = wrap_angle(c.beta(i) - c.q(i));
+  return g;
+}
+
+Vec3 platform_joint_angles(const Configuration& c) {
+  Vec3 d;
+  for (int i = 0; i < 3; ++i) d(i) = wrap_angle(c.p.z() - c.beta(i));
+  return d;
+}
+
+double type1_measure(const Configuration& c) {
+  double s = 1.0;
+  for (int i = 0; i < 3; ++i) s = std::min(s, std::abs(std::sin(c.beta(i) - c.q(i))));
+  return s;
+}
+
+double type2_measure(const Manipulator& m, const Configuration& c) {
+  return jacobian_x(m, c).determinant() / m.l3;
+}
+
+Pose platform_rates(const Manipulator& m, const Configuration& c, const Vec3& dq) {
+  return jacobian_x(m, c).inverse() * jacobian_q_diagonal(m, c).cwiseProduct(dq);
+}
+
+Vec3 joint_rates(const Manipulator& m, const Configuration& c, const Pose& dp) {
+  return (jacobian_x(m, c) * dp).cwiseQuotient(jacobian_q_diagonal(m, c));
+}
+
+}  // namespace rrr
