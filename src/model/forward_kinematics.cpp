@@ -12,7 +12,7 @@ NewtonResult forward_kinematics_newton(const Manipulator& m, const Vec3& q, cons
   for (int i = 0; i < 3; ++i) E[i] = m.base_point(i) + m.l1 * u(q(i));
   NewtonResult r;
   r.p = guess;
-  for (r.iterations = 0; r.iterations <= max_iterations; ++r.iterations) {
+  for (r.iterations = 1; r.iterations <= max_iterations; ++r.iterations) {
     Vec3 F, dist;
     Mat3 J;  // dF/dp, row i = 2 (C_i - E_i)^T [I, -l3 u'(Phi_i)]
     for (int i = 0; i < 3; ++i) {
@@ -22,15 +22,16 @@ NewtonResult forward_kinematics_newton(const Manipulator& m, const Vec3& q, cons
       F(i) = d.squaredNorm() - m.l2 * m.l2;
       J.row(i) << 2.0 * d.x(), 2.0 * d.y(), -2.0 * m.l3 * d.dot(u_prime(Phi));
     }
-    if ((dist.array() - m.l2).abs().maxCoeff() < kClosureTolerance) {
-      r.converged = r.p.allFinite();
+    const bool closed = (dist.array() - m.l2).abs().maxCoeff() < kClosureTolerance;
+    if (!(std::abs(J.determinant()) > 1e-300)) break;
+    // Once the loops close to the tolerance, one more (quadratically convergent) step brings
+    // the pose to rounding level at the price of a 3 x 3 solve.
+    r.p -= Eigen::PartialPivLU<Mat3>(J).solve(F);
+    if (!r.p.allFinite()) break;
+    if (closed) {
+      r.converged = true;
       return r;
     }
-    if (r.iterations == max_iterations) break;
-    Eigen::PartialPivLU<Mat3> lu(J);
-    if (!(std::abs(J.determinant()) > 1e-300)) break;
-    r.p -= lu.solve(F);
-    if (!r.p.allFinite()) break;
   }
   r.converged = false;
   return r;

@@ -22,6 +22,9 @@ void check(int flag, const char* what) {
   if (flag < 0) throw std::runtime_error(std::string("SUNDIALS: ") + what + " failed");
 }
 
+/// SUNDIALS would print its errors to stderr; the simulator reports them itself, once.
+void quiet(int, const char*, const char*, char*, void*) {}
+
 /// Owns the SUNDIALS context and the state vector.
 class SundialsBase : public Integrator {
  protected:
@@ -58,6 +61,7 @@ class ErkIntegrator final : public SundialsBase {
     mem_ = ERKStepCreate(&SundialsBase::rhs, t0, y_, ctx_);
     if (!mem_) throw std::runtime_error("SUNDIALS: ERKStepCreate failed");
     check(ERKStepSetUserData(mem_, this), "ERKStepSetUserData");
+    check(ERKStepSetErrHandlerFn(mem_, quiet, nullptr), "ERKStepSetErrHandlerFn");
     check(ERKStepSetTableNum(mem_, ARKODE_FEHLBERG_6_4_5), "ERKStepSetTableNum");
     check(ERKStepSStolerances(mem_, s.rtol, s.atol), "ERKStepSStolerances");
     check(ERKStepSetMaxStep(mem_, s.max_step), "ERKStepSetMaxStep");
@@ -101,6 +105,7 @@ class CvodeIntegrator final : public SundialsBase {
     if (!mem_) throw std::runtime_error("SUNDIALS: CVodeCreate failed");
     check(CVodeInit(mem_, &SundialsBase::rhs, t0, y_), "CVodeInit");
     check(CVodeSetUserData(mem_, this), "CVodeSetUserData");
+    check(CVodeSetErrHandlerFn(mem_, quiet, nullptr), "CVodeSetErrHandlerFn");
     check(CVodeSStolerances(mem_, s.rtol, s.atol), "CVodeSStolerances");
     check(CVodeSetMaxStep(mem_, s.max_step), "CVodeSetMaxStep");
     check(CVodeSetInitStep(mem_, s.initial_step), "CVodeSetInitStep");

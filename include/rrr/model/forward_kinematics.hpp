@@ -17,8 +17,9 @@ struct NewtonResult {
 };
 
 /// Newton's method on the closures |C_i - E_i|^2 = l2^2 from a previous pose (the paper's
-/// choice in simulation). Converges quadratically near a regular solution; reports failure
-/// after max_iterations or on a singular step. Allocates nothing.
+/// choice in simulation). Converges quadratically near a regular solution; once the closures
+/// hold to kClosureTolerance one last step polishes the pose to rounding level. Reports
+/// failure after max_iterations or on a singular step. Allocates nothing.
 NewtonResult forward_kinematics_newton(const Manipulator& m, const Vec3& q, const Pose& guess,
                                        int max_iterations = 30);
 

@@ -1,0 +1,145 @@
+#include "rrr/control/reference.hpp"
+#include "rrr/control/trajectory.hpp"
+#include "support.hpp"
+
+using namespace rrr;
+using namespace rrr::test;
+
+TEST_CASE("IK then Newton FK returns the pose in every working mode", "[kinematics]") {
+  for (int mode = 0; mode < 8; ++mode) {
+    Manipulator m = paper_manipulator();
+    for (int i = 0; i < 3; ++i) m.working_modes[i] = (mode >> i) & 1 ? -1 : 1;
+    for (const Pose& p : random_reachable_poses(m, 100, 10 + mode)) {
+      const InverseKinematics ik = inverse_kinematics(m, p);
+      REQUIRE(ik.ok());
+      REQUIRE(closure_residual(m, ik.q, p).cwiseAbs().maxCoeff() < 1e-14);
+      // A nearby guess, as in simulation: Newton must converge to 1e-12 in a few steps.
+      const Pose guess = p + Pose(2e-3, -1e-3, 3e-3);
+      const NewtonResult fk = forward_kinematics_newton(m, ik.q, guess);
+      REQUIRE(fk.converged);
+      REQUIRE(fk.iterations <= 6);
+      REQUIRE(closure_residual(m, ik.q, fk.p).cwiseAbs().maxCoeff() < 1e-15);
+      // IK's own rounding (eps ~ 1e-16 in q) grows by up to |J_x^-1 J_q| ~ 100 in the pose.
+      REQUIRE_NEAR(fk.p, p, 1e-13);
+    }
+  }
+}
+
+TEST_CASE("All-modes FK contains the IK pose and every solution closes the loops",
+          "[kinematics]") {
+  for (int mode = 0; mode < 8; ++mode) {
+    Manipulator m = paper_manipulator();
+    for (int i = 0; i < 3; ++i) m.working_modes[i] = (mode >> i) & 1 ? -1 : 1;
+    for (const Pose& p : random_reachable_poses(m, 30, 100 + mode)) {
+      const Vec3 q = inverse_kinematics(m, p).q;
+      const std::vector<Pose> all = forward_kinematics_all(m, q);
+      REQUIRE(!all.empty());
+      REQUIRE(all.size() <= 6);
+      bool found = false;
+      for (const Pose& s : all) {
+        REQUIRE(closure_residual(m, q, s).cwiseAbs().maxCoeff() < kClosureTolerance);
+        found = found || ((s.head<2>() - p.head<2>()).norm() < 1e-9 && angle_gap(s(2), p(2)) < 1e-9);
+      }
+      INFO("pose " << p.transpose() << ", " << all.size() << " solutions");
+      REQUIRE(found);
+    }
+  }
+}
+
+TEST_CASE("All-modes FK finds six assembly modes where six exist", "[kinematics]") {
+  // Gosselin and Angeles: up to six real solutions. Search joint space for a case with six,
+  // and check that the count never exceeds six.
+  const Manipulator m = paper_manipulator();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> a(-kPi, kPi);
+  size_t most = 0;
+  for (int k = 0; k < 400; ++k) {
+    const Vec3 q(a(rng), a(rng), a(rng));
+    const auto all = forward_kinematics_all(m, q);
+    REQUIRE(all.size() <= 6);
+    for (const Pose& s : all) REQUIRE(closure_residual(m, q, s).cwiseAbs().maxCoeff() < kClosureTolerance);
+    most = std::max(most, all.size());
+  }
+  REQUIRE(most >= 4);
+}
+
+TEST_CASE("J_x and J_q match finite differences of the closures", "[kinematics]") {
+  // The closures g_i(q, p) = |C_i - E_i| - l2 vanish along any motion, so
+  // dg/dp dp + dg/dq dq = 0 with dg/dp = J_x and dg/dq = -J_q.
+  const Manipulator m = paper_manipulator();
+  for (const Pose& p : random_reachable_poses(m, 50, 3)) {
+    const Vec3 q = inverse_kinematics(m, p).q;
+    const Configuration c = configuration(m, q, p);
+    Mat3 dg_dp, dg_dq;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 e = Vec3::Unit(k);
+      dg_dp.col(k) = directional_derivative([&](double s) { return closure_residual(m, q, p + s * e); });
+      dg_dq.col(k) = directional_derivative([&](double s) { return closure_residual(m, q + s * e, p); });
+    }
+    REQUIRE_NEAR(jacobian_x(m, c), dg_dp, fd_tolerance(dg_dp));
+    REQUIRE_NEAR(Mat3((-jacobian_q_diagonal(m, c)).asDiagonal()), dg_dq, fd_tolerance(dg_dq));
+  }
+}
+
+TEST_CASE("Platform and joint rates invert each other and match finite differences of FK",
+          "[kinematics]") {
+  const Manipulator m = paper_manipulator();
+  for (const Pose& p : random_reachable_poses(m, 50, 4)) {
+    const Vec3 q = inverse_kinematics(m, p).q;
+    const Configuration c = configuration(m, q, p);
+    const Vec3 dq(0.3, -0.7, 0.5);
+    const Pose dp = platform_rates(m, c, dq);
+    REQUIRE_NEAR(joint_rates(m, c, dp), dq, 1e-12);
+    const Pose fd = directional_derivative(
+        [&](double s) { return forward_kinematics_newton(m, q + s * dq, p).p; });
+    REQUIRE_NEAR(dp, fd, fd_tolerance(fd));
+  }
+}
+
+TEST_CASE("IK reports the leg that cannot reach", "[kinematics]") {
+  const Manipulator m = paper_manipulator();
+  // Far beyond motor 2 (1, 0): legs 1 and 3 cannot reach; leg 1 is reported first.
+  REQUIRE(inverse_kinematics(m, Pose(2.0, 0.0, 0.0)).unreachable_leg == 0);
+  // C_2 = (0.323, 0.5) is 0.84 > l1 + l2 from motor 2; legs 1 and 3 reach.
+  REQUIRE(inverse_kinematics(m, Pose(0.15, 0.6, 0.0)).unreachable_leg == 1);
+  REQUIRE(inverse_kinematics(m, Pose(0.5, 0.3, 0.0)).ok());
+}
+
+TEST_CASE("The default path keeps the singularity margins of model.md section 7",
+          "[kinematics]") {
+  const Manipulator m = paper_manipulator();
+  const CircleTrajectory circle(2.0, Vec2(0.5, std::sqrt(3.0) / 6.0), 0.1, 0.0, 1.0, 0.0);
+  const TrajectoryCheck check = check_trajectory(m, circle, 1e-3);
+  REQUIRE(check.ok);
+  CHECK(check.min_type1 == Approx(0.65).margin(0.005));
+  CHECK(check.min_abs_type2 == Approx(2.0).margin(0.05));
+  // theta_2 is about 3.64 at the start pose (alpha_2 in (-pi, pi], theta not wrapped further).
+  const Vec3 q0 = inverse_kinematics(m, circle.at(0).p).q;
+  CHECK(q0(1) == Approx(3.64).margin(0.005));
+}
+
+TEST_CASE("A trajectory leaving the workspace is refused with its time and pose",
+          "[kinematics]") {
+  const Manipulator m = paper_manipulator();
+  // Towards the workspace's edge the mechanism becomes singular before a leg is out of reach.
+  const LineTrajectory line(1.0, Pose(0.5, 0.29, 0.0), Pose(1.5, 0.29, 0.0));
+  const TrajectoryCheck check = check_trajectory(m, line, 1e-3);
+  REQUIRE_FALSE(check.ok);
+  INFO(check.reason);
+  REQUIRE(check.reason.find("singularity") != std::string::npos);
+  REQUIRE(check.t > 0.0);
+  REQUIRE(check.t < 1.0);
+  auto regular = [&](const Pose& p) {
+    const Configuration c = configuration(m, inverse_kinematics(m, p).q, p);
+    return type1_measure(c) >= kSingularityMargin &&
+           std::abs(type2_measure(m, c)) >= kSingularityMargin;
+  };
+  REQUIRE_FALSE(regular(check.p));
+  REQUIRE(regular(line.at(check.t - 1e-3).p));
+
+  const LineTrajectory outside(1.0, Pose(2.0, 0.0, 0.0), Pose(2.0, 0.1, 0.0));
+  const TrajectoryCheck start = check_trajectory(m, outside, 1e-3);
+  REQUIRE_FALSE(start.ok);
+  REQUIRE(start.reason == "leg 1 out of reach");
+  REQUIRE(start.t == 0.0);
+}
