@@ -1,0 +1,112 @@
+#include "rrr/control/fis.hpp"
+#include "support.hpp"
+
+using namespace rrr;
+
+namespace {
+
+const Breakpoints kUniform{1.0 / 3.0, 2.0 / 3.0};
+
+std::vector<double> grid(int n) {
+  std::vector<double> g;
+  for (int k = 0; k < n; ++k) g.push_back(-1.0 + 2.0 * k / (n - 1));
+  return g;
+}
+
+/// An independent Mamdani min-max evaluation: every one of the 49 rules, aggregate sampled
+/// with MATLAB's discrete centroid (or the midpoint rule), no shortcuts.
+double brute_force_min_max(const Fis& f, double x1, double x2, int n, bool midpoint) {
+  double num = 0.0, den = 0.0;
+  for (int s = 0; s < n; ++s) {
+    const double y = midpoint ? -1.0 + (s + 0.5) * 2.0 / n : -1.0 + 2.0 * s / (n - 1);
+    double mu = 0.0;
+    for (int i = 0; i < 7; ++i)
+      for (int j = 0; j < 7; ++j) {
+        const double w = std::min(f.input_set(0, i)(x1), f.input_set(1, j)(x2));
+        mu = std::max(mu, std::min(w, f.output_set(f.rule(i, j))(y)));
+      }
+    num += y * mu;
+    den += mu;
+  }
+  return num / den;
+}
+
+}  // namespace
+
+TEST_CASE("The paper's input sets form a partition of unity with the given peaks", "[fis]") {
+  const Fis f = make_fuzzy_pd_fis({0.0625, 0.4375}, {0.3594, 0.375}, Inference::MinMax, {});
+  const double peaks[7] = {-1, -0.4375, -0.0625, 0, 0.0625, 0.4375, 1};
+  for (int k = 0; k < 7; ++k) REQUIRE(f.input_set(0, k)(peaks[k]) == 1.0);
+  for (double x : grid(2001)) {
+    for (int w = 0; w < 2; ++w) {
+      double sum = 0.0;
+      for (int k = 0; k < 7; ++k) sum += f.input_set(w, k)(x);
+      REQUIRE(sum == Approx(1.0).margin(1e-15));
+    }
+  }
+  REQUIRE(f.output_size() == 13);
+  REQUIRE(f.rule(6, 6) == 12);
+  REQUIRE(f.rule(0, 0) == 0);
+  REQUIRE(f.rule(3, 2) == 5);
+}
+
+TEST_CASE("Product-sum inference with uniform breakpoints is exactly (e + de) / 2", "[fis]") {
+  const Fis f = make_fuzzy_pd_fis(kUniform, kUniform, Inference::ProductSum, {});
+  for (double e : grid(41))
+    for (double de : grid(41)) REQUIRE(f.evaluate(e, de) == Approx(0.5 * (e + de)).margin(1e-14));
+}
+
+TEST_CASE("Min-max with uniform breakpoints stays near (e + de) / 2 and gives 17/18 at (1, 1)",
+          "[fis]") {
+  const Fis f = make_fuzzy_pd_fis(kUniform, kUniform, Inference::MinMax, {});
+  double worst = 0.0;
+  for (int a = 0; a <= 80; ++a)
+    for (int b = 0; b <= 80; ++b) {
+      const double e = -2.0 / 3.0 + (4.0 / 3.0) * a / 80, de = -2.0 / 3.0 + (4.0 / 3.0) * b / 80;
+      worst = std::max(worst, std::abs(f.evaluate(e, de) - 0.5 * (e + de)));
+    }
+  INFO("worst deviation " << worst);
+  REQUIRE(worst <= 0.03);
+  REQUIRE(worst > 1e-3);  // min-max is not linear: the test would catch a product-sum mix-up
+  REQUIRE(f.evaluate(1.0, 1.0) == Approx(17.0 / 18.0).epsilon(1e-15));
+  REQUIRE(f.evaluate(-1.0, -1.0) == Approx(-17.0 / 18.0).epsilon(1e-15));
+  REQUIRE(f.evaluate(0.0, 0.0) == Approx(0.0).margin(1e-15));
+}
+
+TEST_CASE("The exact min-max centroid agrees with a 10^6-point midpoint rule to 1e-9",
+          "[fis]") {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> x(-1.0, 1.0), s(0.02, 0.98);
+  for (int k = 0; k < 10; ++k) {  // 49 rules x 10^6 points each: keep the count small
+    double a = s(rng), b = s(rng), c = s(rng), d = s(rng);
+    if (a > b) std::swap(a, b);
+    if (c > d) std::swap(c, d);
+    const Fis exact = make_fuzzy_pd_fis({a, b}, {c, d}, Inference::MinMax, {});
+    const double e = x(rng), de = x(rng);
+    // Midpoint error is O(h^2) even across the aggregate's kinks: ~1e-12 for 10^6 cells.
+    REQUIRE(exact.evaluate(e, de) ==
+            Approx(brute_force_min_max(exact, e, de, 1000000, true)).margin(1e-9));
+  }
+}
+
+TEST_CASE("samples: 101 follows MATLAB's discrete centroid rule", "[fis]") {
+  const Breakpoints error{0.0625, 0.4375}, rate{0.3594, 0.375};
+  const Fis sampled =
+      make_fuzzy_pd_fis(error, rate, Inference::MinMax, {CentroidRule::Discrete, 101});
+  const Fis exact = make_fuzzy_pd_fis(error, rate, Inference::MinMax, {});
+  double gap = 0.0;
+  for (double e : grid(21))
+    for (double de : grid(21)) {
+      REQUIRE(sampled.evaluate(e, de) ==
+              Approx(brute_force_min_max(sampled, e, de, 101, false)).margin(1e-14));
+      gap = std::max(gap, std::abs(sampled.evaluate(e, de) - exact.evaluate(e, de)));
+    }
+  // The sampled rule differs from the exact centroid by ~1e-3 (model.md section 5).
+  REQUIRE(gap > 1e-4);
+  REQUIRE(gap < 2e-2);
+}
+
+TEST_CASE("Inputs beyond the universe are clamped to its ends", "[fis]") {
+  const Fis f = make_fuzzy_pd_fis({0.2, 0.5}, {0.3, 0.6}, Inference::MinMax, {});
+  REQUIRE(f.evaluate(3.0, -7.0) == f.evaluate(1.0, -1.0));
+}
