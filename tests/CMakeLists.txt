@@ -1,5 +1,11 @@
 find_package(Catch2 2.13 REQUIRED)
 include(Catch)
-add_executable(rrr-tests main.cpp test_kinematics.cpp test_dynamics.cpp test_simulation.cpp test_fis.cpp test_control.cpp)
+add_executable(rrr-tests main.cpp test_kinematics.cpp test_dynamics.cpp test_simulation.cpp test_fis.cpp test_control.cpp test_config.cpp)
 target_link_libraries(rrr-tests PRIVATE rrr_io Catch2::Catch2)
 catch_discover_tests(rrr-tests)
+target_compile_definitions(rrr-tests PRIVATE
+  RRR_SIM_BINARY="$<TARGET_FILE:rrr-sim>"
+  RRR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+add_dependencies(rrr-tests rrr-sim)
