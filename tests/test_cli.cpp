@@ -1,0 +1,211 @@
+// The rrr-sim executable as a user and a shell script see it: exit codes, messages, files, and
+// the exported FIS files read back by their own tools (Octave's toolkit, fuzzylite).
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "rrr/io/csv.hpp"
+#include "support.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outcome {
+  int status;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+std::string tmp(const std::string& name) { return std::string(TEST_TMP_DIR) + "/cli-" + name; }
+
+/// Runs a shell command line, capturing its exit status and both streams.
+Outcome sh(const std::string& command) {
+  const std::string out = tmp("stdout.txt"), err = tmp("stderr.txt");
+  const int raw = std::system((command + " >" + out + " 2>" + err + " </dev/null").c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+}
+
+Outcome rrr_sim(const std::string& args) { return sh(std::string(RRR_SIM_BINARY) + " " + args); }
+
+bool have(const std::string& tool) { return sh("command -v " + tool).status == 0; }
+
+std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
+
+}  // namespace
+
+TEST_CASE("rrr-sim run writes the run files, and re-running config.yaml repeats them", "[cli]") {
+  const std::string dir = tmp("run"), again = tmp("again");
+  fs::remove_all(dir);
+  fs::remove_all(again);
+  const Outcome o = rrr_sim("run -o " + dir + " --set trajectory.duration=0.5");
+  INFO(o.err);
+  REQUIRE(o.status == 0);
+  REQUIRE(o.out.find("fuzzy_pd") != std::string::npos);
+  for (const char* c : {"pd", "fuzzy_pd"}) {
+    const std::string base = dir + "/" + c;
+    CHECK(first_line(slurp(base + "/trajectory.csv")) ==
+          "t,x_d,y_d,phi_d,x,y,phi,e_xy,q1_d,q2_d,q3_d,q1,q2,q3,dq1,dq2,dq3,tau1,tau2,tau3,"
+          "kinetic_energy,potential_energy");
+    CHECK(rrr::read_csv(base + "/trajectory.csv").rows.size() == 501);
+  }
+  CHECK(first_line(slurp(dir + "/fuzzy_pd/torques.csv")) ==
+        "t,tau1,tau2,tau3,e1,e2,e3,de1,de2,de3,e_hat1,e_hat2,e_hat3,de_hat1,de_hat2,de_hat3,"
+        "u_hat1,u_hat2,u_hat3");
+  CHECK(first_line(slurp(dir + "/pd/torques.csv")) == "t,tau1,tau2,tau3,e1,e2,e3,de1,de2,de3");
+  const std::string summary = slurp(dir + "/summary.csv");
+  CHECK(first_line(summary) ==
+        "controller,max_e_xy,rms_e_xy,max_abs_e_q1,max_abs_e_q2,max_abs_e_q3,max_abs_tau1,"
+        "max_abs_tau2,max_abs_tau3,max_abs_tau,rhs_evals,wall_s,status");
+  CHECK(summary.find(",ok\n") != std::string::npos);
+  CHECK(slurp(dir + "/summary.json").find("\"config\": {\"manipulator\"") != std::string::npos);
+  CHECK(slurp(dir + "/config.yaml").find("duration: 0.5") != std::string::npos);
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+    CHECK(entry.path().string().find(".tmp-") == std::string::npos);
+
+  REQUIRE(rrr_sim("run " + dir + "/config.yaml -q -o " + again).status == 0);
+  CHECK(slurp(again + "/pd/trajectory.csv") == slurp(dir + "/pd/trajectory.csv"));
+  CHECK(slurp(again + "/fuzzy_pd/torques.csv") == slurp(dir + "/fuzzy_pd/torques.csv"));
+}
+
+TEST_CASE("A bad config exits 2 with one line per fault and writes nothing", "[cli]") {
+  const std::string dir = tmp("bad");
+  fs::remove_all(dir);
+  Outcome o = rrr_sim("run -o " + dir + " --set manipulator.l1=-1");
+  CHECK(o.status == 2);
+  CHECK(o.err == "error: --set manipulator.l1=-1: manipulator.l1 must be > 0 (got -1)\n");
+  CHECK_FALSE(fs::exists(dir));
+
+  const std::string cfg = tmp("bad.yaml");
+  std::ofstream(cfg) << "manipulator:\n  l1: 0.4\n  l2: -3\nsimulation:\n  integrater: rk4\n";
+  o = rrr_sim("run " + cfg + " -o " + dir);
+  CHECK(o.status == 2);
+  CHECK(o.err == "error: " + cfg + ":3:7: manipulator.l2 must be > 0 (got -3)\nerror: " + cfg +
+                     ":5:3: simulation.integrater is not a known key (did you mean 'integrator'?)\n");
+  CHECK_FALSE(fs::exists(dir));
+
+  CHECK(rrr_sim("run /nonexistent.yaml").status == 2);
+  CHECK(rrr_sim("run --frobnicate").status == 2);
+  CHECK(rrr_sim("launch").status == 2);
+  CHECK(rrr_sim("--help").status == 0);
+  CHECK(rrr_sim("run --help").out.find("--set") != std::string::npos);
+  CHECK(rrr_sim("--version").out.find("rrr-sim ") == 0);
+}
+
+TEST_CASE("A run that fails exits 1, says when and where, and keeps its samples", "[cli]") {
+  const std::string dir = tmp("fail"), cfg = tmp("push.yaml");
+  fs::remove_all(dir);
+  std::ofstream(cfg) << "trajectory: {type: line, duration: 5, from: [0.5, 0.2886751345948129, 0],"
+                        " to: [0.5, 0.2886751345948129, 0]}\n"
+                        "controllers:\n  - name: push\n    type: open_loop\n"
+                        "    torque: {type: sine, offset: [2, 0, 0]}\n";
+  const Outcome o = rrr_sim("run " + cfg + " -o " + dir);
+  CHECK(o.status == 1);
+  CHECK(o.err.find("error: push stopped early: type II singularity at t=") != std::string::npos);
+  const auto t = rrr::read_csv(dir + "/push/trajectory.csv");
+  CHECK(t.rows.size() > 10);
+  CHECK(t.rows.back()[0] < 5.0);
+  CHECK(slurp(dir + "/summary.csv").find("type II singularity at t=") != std::string::npos);
+  CHECK(slurp(dir + "/summary.json").find("\"complete\": false") != std::string::npos);
+}
+
+TEST_CASE("ik and fk answer in the interface's format", "[cli]") {
+  Outcome o = rrr_sim("ik 0.6 0.28867513459481287 0");
+  REQUIRE(o.status == 0);
+  double q[3];
+  REQUIRE(std::sscanf(o.out.c_str(), "%lf,%lf,%lf", &q[0], &q[1], &q[2]) == 3);
+  // theta_2 near 3.64: alpha_i in (-pi, pi] and theta_i not wrapped further (model.md 2).
+  CHECK(q[0] == Approx(1.364255434297584).margin(1e-13));
+  CHECK(q[1] == Approx(3.640800671259151).margin(1e-13));
+  CHECK(q[2] == Approx(-0.2507110658551333).margin(1e-13));
+  o = rrr_sim("fk 1.364255434297584 3.640800671259151 -0.2507110658551333");
+  REQUIRE(o.status == 0);
+  CHECK(first_line(o.out) == "x,y,phi");
+  bool found = false;
+  std::istringstream rows(o.out.substr(o.out.find('\n') + 1));
+  for (std::string line; std::getline(rows, line);) {
+    double x, y, phi;
+    REQUIRE(std::sscanf(line.c_str(), "%lf,%lf,%lf", &x, &y, &phi) == 3);
+    found = found || (std::abs(x - 0.6) < 1e-12 && std::abs(y - 0.28867513459481287) < 1e-12 &&
+                      std::abs(phi) < 1e-12);
+  }
+  CHECK(found);
+  o = rrr_sim("ik 3 3 0");
+  CHECK(o.status == 1);
+  CHECK(o.err.find("out of reach of leg") != std::string::npos);
+  CHECK(rrr_sim("ik 0.5 0.3").status == 2);
+}
+
+TEST_CASE("rrr-sim config prints configs/paper.yaml", "[cli]") {
+  CHECK(rrr_sim("config").out == slurp(std::string(RRR_SOURCE_DIR) + "/configs/paper.yaml"));
+}
+
+TEST_CASE("The exported .fis reproduces rrr-sim's surface in Octave's fuzzy-logic-toolkit",
+          "[cli][peers]") {
+  if (!have("octave")) {
+    WARN("octave not installed: the .fis round trip is not checked (scripts/setup.sh --test)");
+    return;
+  }
+  for (const char* method : {"min-max", "product-sum"}) {
+    const std::string set = std::string(" --set controllers.1.inference.method=") + method;
+    const std::string fis = tmp("x.fis"), grid = tmp("grid.csv"), out = tmp("octave.csv");
+    // rrr-sim itself has no --set on fis commands: go through a resolved config.
+    const std::string cfg = tmp("fis-run");
+    REQUIRE(rrr_sim("run -q -o " + cfg + " --set trajectory.duration=0.01" + set).status == 0);
+    REQUIRE(rrr_sim("fis export " + cfg + "/config.yaml --format fis -o " + fis).status == 0);
+    REQUIRE(rrr_sim("fis eval " + cfg + "/config.yaml --grid 11 --centroid octave --samples 101 -o " + grid).status == 0);
+    const Outcome o = sh("octave --no-gui --quiet --eval \"pkg load fuzzy-logic-toolkit; "
+                         "fis = readfis('" + fis + "'); d = dlmread('" + grid + "', ',', 1, 0); "
+                         "u = evalfis(d(:, 1:2), fis, 101); fid = fopen('" + out + "', 'w'); "
+                         "fprintf(fid, '%.17g\\n', u); fclose(fid);\"");
+    INFO(o.err);
+    REQUIRE(fs::exists(out));
+    const auto ours = rrr::read_csv(grid);
+    std::ifstream theirs(out);
+    size_t n = 0;
+    for (double u; theirs >> u; ++n) {
+      INFO(method << " at (" << ours.rows[n][0] << ", " << ours.rows[n][1] << ")");
+      REQUIRE(u == Approx(ours.rows[n][2]).margin(1e-12));
+    }
+    CHECK(n == 11 * 11);  // Octave's toolkit takes ~20 ms a point: a coarser grid than fuzzylite's
+  }
+}
+
+TEST_CASE("The exported .fll reproduces rrr-sim's surface in fuzzylite", "[cli][peers]") {
+  if (!have("fuzzylite")) {
+    WARN("fuzzylite not installed: the .fll round trip is not checked (scripts/setup.sh --test)");
+    return;
+  }
+  for (const char* method : {"min-max", "product-sum"}) {
+    const std::string set = std::string(" --set controllers.1.inference.method=") + method;
+    const std::string fll = tmp("x.fll"), grid = tmp("grid.csv"), in = tmp("in.fld"),
+                      out = tmp("out.fld"), cfg = tmp("fll-run");
+    REQUIRE(rrr_sim("run -q -o " + cfg + " --set trajectory.duration=0.01" + set).status == 0);
+    REQUIRE(rrr_sim("fis export " + cfg + "/config.yaml --format fll -o " + fll).status == 0);
+    REQUIRE(rrr_sim("fis eval " + cfg + "/config.yaml --grid 21 --centroid fuzzylite --samples 100 -o " + grid).status == 0);
+    const auto ours = rrr::read_csv(grid);
+    {
+      std::ofstream f(in);
+      f << "e_hat de_hat\n";
+      for (const auto& row : ours.rows) f << rrr::format_number(row[0]) << " " << rrr::format_number(row[1]) << "\n";
+    }
+    const Outcome o = sh("fuzzylite -i " + fll + " -of fld -d " + in + " -o " + out + " -decimals 15");
+    INFO(o.err);
+    REQUIRE(o.status == 0);
+    std::ifstream theirs(out);
+    std::string header;
+    std::getline(theirs, header);
+    CHECK(header == "e_hat de_hat u_hat");
+    size_t n = 0;
+    for (double e, de, u; theirs >> e >> de >> u; ++n) {
+      INFO(method << " at (" << e << ", " << de << ")");
+      REQUIRE(u == Approx(ours.rows[n][2]).margin(1e-12));
+    }
+    CHECK(n == 21 * 21);
+  }
+}
