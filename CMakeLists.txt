@@ -40,7 +40,7 @@ add_library(rrr_control src/control/trajectory.cpp src/control/reference.cpp
                         src/control/fis.cpp src/control/controllers.cpp)
 target_link_libraries(rrr_control PUBLIC rrr_model)
 
-add_library(rrr_sim src/sim/simulator.cpp src/sim/integrators.cpp src/sim/metrics.cpp)
+add_library(rrr_sim src/sim/simulator.cpp src/sim/right_hand_side.cpp src/sim/integrators.cpp src/sim/metrics.cpp)
 target_link_libraries(rrr_sim PUBLIC rrr_control
   PRIVATE SUNDIALS::arkode_shared SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
@@ -59,8 +59,12 @@ add_executable(rrr-sim src/cli/main.cpp src/cli/cmd_run.cpp src/cli/cmd_kinemati
                        src/cli/cmd_fis.cpp src/cli/cmd_config.cpp)
 target_link_libraries(rrr-sim PRIVATE rrr_io CLI11::CLI11)
 
-add_executable(rrr-bench bench/bench.cpp)
-target_link_libraries(rrr-bench PRIVATE rrr_io)
+# Benchmarks (Google Benchmark) are built when the library is there; never part of the tests.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(rrr-bench bench/bench.cpp)
+  target_link_libraries(rrr-bench PRIVATE rrr_io benchmark::benchmark)
+endif()
 
 if(RRR_BUILD_TESTS)
   enable_testing()
