@@ -33,7 +33,7 @@ Eigen::Matrix<double, 12, 1> body_coordinates(const Manipulator& m, const Config
   Eigen::Matrix<double, 12, 1> x;
   for (int i = 0; i < 3; ++i) {
     x.segment<2>(2 * i) = c.E[i] + m.distal.com * c.n[i];
-    x(6 + i) = c.beta(i);
+    x(6 + i) = distal_angles(c)(i);
   }
   x.segment<3>(9) = c.p;
   return x;

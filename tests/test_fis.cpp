@@ -89,6 +89,34 @@ TEST_CASE("The exact min-max centroid agrees with a 10^6-point midpoint rule to 
   }
 }
 
+TEST_CASE("The general exact centroid handles overlapping output sets", "[fis]") {
+  // Output sets wider than a partition (three overlap anywhere): the general algorithm with
+  // its pairwise crossings, checked against the brute-force midpoint rule.
+  std::vector<Triangle> in, out;
+  for (int k = 0; k < 5; ++k) in.push_back({-1.5 + 0.5 * k, -1.0 + 0.5 * k, -0.5 + 0.5 * k});
+  for (int k = 0; k < 9; ++k) out.push_back({-1.6 + 0.25 * k, -1.0 + 0.25 * k, -0.2 + 0.25 * k});
+  std::vector<int> rules(25);
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) rules[i * 5 + j] = (i * 3 + j * 2) % 9;
+  const Fis f(in, in, out, rules, Inference::MinMax, {});
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> x(-1.0, 1.0);
+  for (int k = 0; k < 10; ++k) {
+    const double e = x(rng), de = x(rng);
+    double num = 0.0, den = 0.0;
+    for (int s = 0; s < 1000000; ++s) {
+      const double y = -1.0 + (s + 0.5) * 2e-6;
+      double mu = 0.0;
+      for (int i = 0; i < 5; ++i)
+        for (int j = 0; j < 5; ++j)
+          mu = std::max(mu, std::min(std::min(in[i](e), in[j](de)), out[rules[i * 5 + j]](y)));
+      num += y * mu;
+      den += mu;
+    }
+    REQUIRE(f.evaluate(e, de) == Approx(num / den).margin(1e-9));
+  }
+}
+
 TEST_CASE("samples: 101 follows MATLAB's discrete centroid rule", "[fis]") {
   const Breakpoints error{0.0625, 0.4375}, rate{0.3594, 0.375};
   const Fis sampled =

@@ -29,6 +29,12 @@ Fis::Fis(std::vector<Triangle> input1, std::vector<Triangle> input2, std::vector
       if (k >= no_) throw std::invalid_argument("fis: rule names a missing output set");
       rules_[i * kMaxInputSets + j] = k;
     }
+  output_partition_ = true;
+  for (int k = 0; k < no_; ++k) {
+    const Triangle& T = out_[k];
+    if (!(T.a < T.b && T.b < T.c)) output_partition_ = false;
+    if (k > 0 && (T.a != out_[k - 1].b || out_[k - 1].c != T.b)) output_partition_ = false;
+  }
 }
 
 double Fis::aggregate(const Firing& f, double y) const {
@@ -140,6 +146,87 @@ double Fis::sampled_centroid(const Firing& f) const {
   return den > 0.0 ? num / den : 0.5 * (lo_ + hi_);
 }
 
+namespace {
+
+/// Area and first moment of a function of s on pieces of [0, 1].
+struct Moments {
+  double area = 0.0, moment = 0.0;
+  /// Adds the integral of alpha + beta s over [a, b] (nothing if b <= a).
+  void add_line(double alpha, double beta, double a, double b) {
+    if (!(b > a)) return;
+    const double d1 = b - a, d2 = (b * b - a * a) / 2.0, d3 = (b * b * b - a * a * a) / 3.0;
+    area += alpha * d1 + beta * d2;
+    moment += alpha * d2 + beta * d3;
+  }
+  /// min(w, 1 - s) on [a, b]: the level w until s = 1 - w, then the falling side.
+  void add_falling(double w, double a, double b) {
+    const double c = std::clamp(1.0 - w, a, b);
+    add_line(w, 0.0, a, c);
+    add_line(1.0, -1.0, c, b);
+  }
+  /// min(w, s) on [a, b]: the rising side until s = w, then the level w.
+  void add_rising(double w, double a, double b) {
+    const double c = std::clamp(w, a, b);
+    add_line(0.0, 1.0, a, c);
+    add_line(w, 0.0, c, b);
+  }
+};
+
+}  // namespace
+
+// For a partition of output sets (see output_partition_), in s = (y - b_k) / h on the interval
+// between consecutive peaks b_k, b_(k+1): mu = max(A, B) with A = min(w_k, 1 - s) falling and
+// B = min(w_(k+1), s) rising, so mu = A before their crossing s* and B after it, each a
+// clipped ramp integrated in closed form. The outer halves of the end sets are single ramps.
+// Everything is clipped to the universe [lo, hi].
+double Fis::partition_min_max_centroid(const Firing& f) const {
+  std::array<double, kMaxOutputSets> w{};
+  int first = no_, last = -1;
+  for (int r = 0; r < f.count; ++r) {
+    w[f.set[r]] = f.weight[r];
+    first = std::min(first, f.set[r]);
+    last = std::max(last, f.set[r]);
+  }
+  double area = 0.0, moment = 0.0;
+  // Maps moments in s on [y0, y0 + h] back to y = y0 + h s.
+  auto accumulate = [&](const Moments& m, double y0, double h) {
+    area += h * m.area;
+    moment += h * (y0 * m.area + h * m.moment);
+  };
+  auto universe = [&](double y0, double h, double& s_lo, double& s_hi) {
+    s_lo = std::max(0.0, (lo_ - y0) / h);
+    s_hi = std::min(1.0, (hi_ - y0) / h);
+  };
+  double s_lo, s_hi;
+  if (first == 0) {  // rising half of the lowest set, s = (y - a) / (b - a)
+    const Triangle& T = out_[0];
+    Moments m;
+    universe(T.a, T.b - T.a, s_lo, s_hi);
+    m.add_rising(w[0], s_lo, s_hi);
+    accumulate(m, T.a, T.b - T.a);
+  }
+  if (last == no_ - 1) {  // falling half of the highest set, s = (y - b) / (c - b)
+    const Triangle& T = out_[no_ - 1];
+    Moments m;
+    universe(T.b, T.c - T.b, s_lo, s_hi);
+    m.add_falling(w[no_ - 1], s_lo, s_hi);
+    accumulate(m, T.b, T.c - T.b);
+  }
+  for (int k = std::max(0, first - 1); k <= std::min(last, no_ - 2); ++k) {
+    const double wa = w[k], wb = w[k + 1];
+    if (wa == 0.0 && wb == 0.0) continue;
+    const double b0 = out_[k].b, h = out_[k + 1].b - b0;
+    // A - B is non-increasing: they meet at the lower of the two levels, or at 1/2.
+    const double s_star = wa <= wb ? std::min(wa, 0.5) : std::max(1.0 - wb, 0.5);
+    universe(b0, h, s_lo, s_hi);
+    Moments m;
+    m.add_falling(wa, s_lo, std::min(s_star, s_hi));
+    m.add_rising(wb, std::max(s_star, s_lo), s_hi);
+    accumulate(m, b0, h);
+  }
+  return area > 0.0 ? moment / area : 0.5 * (lo_ + hi_);
+}
+
 double Fis::evaluate(double x1, double x2) const {
   x1 = std::clamp(x1, lo_, hi_);
   x2 = std::clamp(x2, lo_, hi_);
@@ -178,7 +265,7 @@ double Fis::evaluate(double x1, double x2) const {
     }
     return num / den;
   }
-  return exact_min_max_centroid(f);
+  return output_partition_ ? partition_min_max_centroid(f) : exact_min_max_centroid(f);
 }
 
 Fis make_fuzzy_pd_fis(Breakpoints error, Breakpoints rate, Inference inference,
@@ -193,11 +280,11 @@ Fis make_fuzzy_pd_fis(Breakpoints error, Breakpoints rate, Inference inference,
     }
     return sets;
   };
+  // Peaks d_m = -1 + (m - 1) / 6, each set's feet exactly at its neighbours' peaks.
+  std::array<double, 15> d;
+  for (int m = 0; m < 15; ++m) d[m] = -1.0 + (m - 1) / 6.0;
   std::vector<Triangle> out;
-  for (int m = 0; m < 13; ++m) {
-    const double d = -1.0 + m / 6.0;
-    out.push_back({d - 1.0 / 6.0, d, d + 1.0 / 6.0});
-  }
+  for (int m = 1; m <= 13; ++m) out.push_back({d[m - 1], d[m], d[m + 1]});
   std::vector<int> rules(49);
   for (int i = 0; i < 7; ++i)
     for (int j = 0; j < 7; ++j) rules[i * 7 + j] = i + j;  // U_{i+j-1} in 1-based indices

@@ -9,11 +9,11 @@ TwistMap twist_map(const Manipulator& m, const Configuration& c) {
   TwistMap N;
   N.K = jacobian_x(m, c).inverse() * jacobian_q_diagonal(m, c).asDiagonal();
   for (int i = 0; i < 3; ++i) {
-    const Vec2 t = u_prime(c.beta(i));
+    const Vec2 t = perp(c.n[i]);  // u'(beta_i)
     // dC_i = dP - l3 dphi u'(Phi_i), dE_i = l1 dtheta_i u'(theta_i)
-    Mat23 JC = N.K.topRows<2>() - m.l3 * u_prime(c.Phi(i)) * N.K.row(2);
+    Mat23 JC = N.K.topRows<2>() - m.l3 * perp(c.u_Phi[i]) * N.K.row(2);
     Mat23 JE = Mat23::Zero();
-    JE.col(i) = m.l1 * u_prime(c.q(i));
+    JE.col(i) = m.l1 * perp(c.u_theta[i]);
     // dbeta_i = u'(beta_i) . (dC_i - dE_i) / l2
     N.distal_angular[i] = t.transpose() * (JC - JE) / m.l2;
     // v_i = dE_i + r2 dbeta_i u'(beta_i)
@@ -42,17 +42,17 @@ DynamicsTerms dynamics_terms(const Manipulator& m, const Configuration& c, const
   for (int i = 0; i < 3; ++i) {
     dbeta(i) = N.distal_angular[i] * dq;
     closure_bias(i) = -m.l2 * dbeta(i) * dbeta(i) -
-                      m.l3 * dphi * dphi * c.n[i].dot(u(c.Phi(i))) -
-                      m.l1 * dq(i) * dq(i) * std::cos(c.beta(i) - c.q(i));
+                      m.l3 * dphi * dphi * c.n[i].dot(c.u_Phi[i]) -
+                      m.l1 * dq(i) * dq(i) * c.n[i].dot(c.u_theta[i]);
   }
   const Pose ddp_bias = Jx.inverse() * closure_bias;
   const Vec2 ddP_bias = ddp_bias.head<2>();
 
   for (int i = 0; i < 3; ++i) {
-    const Vec2 t = u_prime(c.beta(i));
-    const Vec2 ddC = ddP_bias - m.l3 * ddp_bias.z() * u_prime(c.Phi(i)) +
-                     m.l3 * dphi * dphi * u(c.Phi(i));
-    const Vec2 ddE = -m.l1 * dq(i) * dq(i) * u(c.q(i));
+    const Vec2 t = perp(c.n[i]);
+    const Vec2 ddC = ddP_bias - m.l3 * ddp_bias.z() * perp(c.u_Phi[i]) +
+                     m.l3 * dphi * dphi * c.u_Phi[i];
+    const Vec2 ddE = -m.l1 * dq(i) * dq(i) * c.u_theta[i];
     const double ddbeta = t.dot(ddC - ddE) / m.l2;
     const Vec2 a = ddE + r2 * ddbeta * t - r2 * dbeta(i) * dbeta(i) * c.n[i];
 
@@ -61,7 +61,7 @@ DynamicsTerms dynamics_terms(const Manipulator& m, const Configuration& c, const
     d.M += m2 * Jv.transpose() * Jv + I2 * Jw.transpose() * Jw;
     d.Cdq += m2 * Jv.transpose() * a + I2 * Jw.transpose() * ddbeta;
     d.G -= m2 * Jv.transpose() * m.gravity;
-    d.G(i) -= m1 * r1 * m.gravity.dot(u_prime(c.q(i)));
+    d.G(i) -= m1 * r1 * m.gravity.dot(perp(c.u_theta[i]));
   }
   const Mat23 JP = N.platform_com();
   const RowVec3 Jphi = N.platform_angular();
@@ -89,10 +89,10 @@ double kinetic_energy(const Manipulator& m, const Configuration& c, const Vec3& 
   const double Ip = m.proximal.mass * m.proximal.com * m.proximal.com + m.proximal.inertia +
                     m.motor_inertia;
   for (int i = 0; i < 3; ++i) {
-    const Vec2 dE = m.l1 * dq(i) * u_prime(c.q(i));
-    const Vec2 dC = dP - m.l3 * dphi * u_prime(c.Phi(i));
-    const double dbeta = u_prime(c.beta(i)).dot(dC - dE) / m.l2;
-    const Vec2 v = dE + m.distal.com * dbeta * u_prime(c.beta(i));
+    const Vec2 dE = m.l1 * dq(i) * perp(c.u_theta[i]);
+    const Vec2 dC = dP - m.l3 * dphi * perp(c.u_Phi[i]);
+    const double dbeta = perp(c.n[i]).dot(dC - dE) / m.l2;
+    const Vec2 v = dE + m.distal.com * dbeta * perp(c.n[i]);
     T += 0.5 * Ip * dq(i) * dq(i) + 0.5 * m.distal.mass * v.squaredNorm() +
          0.5 * m.distal.inertia * dbeta * dbeta;
   }
@@ -103,10 +103,10 @@ double potential_energy(const Manipulator& m, const Configuration& c) {
   double V = -m.platform_mass * m.gravity.dot(c.p.head<2>());
   for (int i = 0; i < 3; ++i) {
     const Vec2 O = m.base_point(i);
-    V -= m.proximal.mass * m.gravity.dot(O + m.proximal.com * u(c.q(i)));
+    V -= m.proximal.mass * m.gravity.dot(O + m.proximal.com * c.u_theta[i]);
     V -= m.distal.mass * m.gravity.dot(c.E[i] + m.distal.com * c.n[i]);
   }
-  return V;
+  return V + 0.0;  // + 0.0 turns -0 (no gravity) into 0 in the output files
 }
 
 }  // namespace rrr

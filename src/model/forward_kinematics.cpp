@@ -6,29 +6,42 @@
 
 namespace rrr {
 
+namespace {
+/// Closure residual [m] at which a further Newton step changes nothing: a few ulps of l2.
+constexpr double kRoundingLevel = 1e-15;
+}  // namespace
+
 NewtonResult forward_kinematics_newton(const Manipulator& m, const Vec3& q, const Pose& guess,
                                        int max_iterations) {
   std::array<Vec2, 3> E;
   for (int i = 0; i < 3; ++i) E[i] = m.base_point(i) + m.l1 * u(q(i));
   NewtonResult r;
   r.p = guess;
+  // u(Phi_i) = R(phi) u(Phi_i - phi): one sine and cosine per iteration, not three.
+  std::array<Vec2, 3> offset;
+  for (int i = 0; i < 3; ++i) offset[i] = u(platform_joint_angle(i, 0.0));
   for (r.iterations = 1; r.iterations <= max_iterations; ++r.iterations) {
     Vec3 F, dist;
     Mat3 J;  // dF/dp, row i = 2 (C_i - E_i)^T [I, -l3 u'(Phi_i)]
+    const double cp = std::cos(r.p.z()), sp = std::sin(r.p.z());
     for (int i = 0; i < 3; ++i) {
-      const double Phi = platform_joint_angle(i, r.p.z());
-      const Vec2 d = Vec2(r.p.x(), r.p.y()) - m.l3 * u(Phi) - E[i];
+      const Vec2 uPhi(cp * offset[i].x() - sp * offset[i].y(), sp * offset[i].x() + cp * offset[i].y());
+      const Vec2 d = Vec2(r.p.x(), r.p.y()) - m.l3 * uPhi - E[i];
       dist(i) = d.norm();
       F(i) = d.squaredNorm() - m.l2 * m.l2;
-      J.row(i) << 2.0 * d.x(), 2.0 * d.y(), -2.0 * m.l3 * d.dot(u_prime(Phi));
+      J.row(i) << 2.0 * d.x(), 2.0 * d.y(), -2.0 * m.l3 * d.dot(perp(uPhi));
     }
-    const bool closed = (dist.array() - m.l2).abs().maxCoeff() < kClosureTolerance;
-    if (!(std::abs(J.determinant()) > 1e-300)) break;
+    const double residual = (dist.array() - m.l2).abs().maxCoeff();
+    if (residual < kRoundingLevel) {
+      r.converged = true;
+      return r;
+    }
     // Once the loops close to the tolerance, one more (quadratically convergent) step brings
     // the pose to rounding level at the price of a 3 x 3 solve.
-    r.p -= Eigen::PartialPivLU<Mat3>(J).solve(F);
-    if (!r.p.allFinite()) break;
-    if (closed) {
+    const Pose step = Eigen::PartialPivLU<Mat3>(J).solve(F);
+    if (!step.allFinite()) break;
+    r.p -= step;
+    if (residual < kClosureTolerance) {
       r.converged = true;
       return r;
     }

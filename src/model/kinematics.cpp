@@ -29,12 +29,11 @@ Configuration configuration(const Manipulator& m, const Vec3& q, const Pose& p) 
   c.p = p;
   const Vec2 P(p.x(), p.y());
   for (int i = 0; i < 3; ++i) {
-    c.Phi(i) = platform_joint_angle(i, p.z());
-    c.E[i] = m.base_point(i) + m.l1 * u(q(i));
-    c.C[i] = P - m.l3 * u(c.Phi(i));
-    const Vec2 d = c.C[i] - c.E[i];
-    c.beta(i) = std::atan2(d.y(), d.x());
-    c.n[i] = u(c.beta(i));
+    c.u_theta[i] = u(q(i));
+    c.u_Phi[i] = u(platform_joint_angle(i, p.z()));
+    c.E[i] = m.base_point(i) + m.l1 * c.u_theta[i];
+    c.C[i] = P - m.l3 * c.u_Phi[i];
+    c.n[i] = (c.C[i] - c.E[i]).normalized();
   }
   return c;
 }
@@ -53,31 +52,39 @@ Vec3 closure_residual(const Manipulator& m, const Vec3& q, const Pose& p) {
 Mat3 jacobian_x(const Manipulator& m, const Configuration& c) {
   Mat3 J;
   for (int i = 0; i < 3; ++i)
-    J.row(i) << c.n[i].x(), c.n[i].y(), -m.l3 * c.n[i].dot(u_prime(c.Phi(i)));
+    J.row(i) << c.n[i].x(), c.n[i].y(), -m.l3 * c.n[i].dot(perp(c.u_Phi[i]));
   return J;
 }
 
 Vec3 jacobian_q_diagonal(const Manipulator& m, const Configuration& c) {
   Vec3 d;
-  for (int i = 0; i < 3; ++i) d(i) = m.l1 * std::sin(c.beta(i) - c.q(i));
+  for (int i = 0; i < 3; ++i) d(i) = m.l1 * cross(c.u_theta[i], c.n[i]);
   return d;
 }
 
+Vec3 distal_angles(const Configuration& c) {
+  Vec3 beta;
+  for (int i = 0; i < 3; ++i) beta(i) = std::atan2(c.n[i].y(), c.n[i].x());
+  return beta;
+}
+
 Vec3 elbow_angles(const Configuration& c) {
+  const Vec3 beta = distal_angles(c);
   Vec3 g;
-  for (int i = 0; i < 3; ++i) g(i) = wrap_angle(c.beta(i) - c.q(i));
+  for (int i = 0; i < 3; ++i) g(i) = wrap_angle(beta(i) - c.q(i));
   return g;
 }
 
 Vec3 platform_joint_angles(const Configuration& c) {
+  const Vec3 beta = distal_angles(c);
   Vec3 d;
-  for (int i = 0; i < 3; ++i) d(i) = wrap_angle(c.p.z() - c.beta(i));
+  for (int i = 0; i < 3; ++i) d(i) = wrap_angle(c.p.z() - beta(i));
   return d;
 }
 
 double type1_measure(const Configuration& c) {
   double s = 1.0;
-  for (int i = 0; i < 3; ++i) s = std::min(s, std::abs(std::sin(c.beta(i) - c.q(i))));
+  for (int i = 0; i < 3; ++i) s = std::min(s, std::abs(cross(c.u_theta[i], c.n[i])));
   return s;
 }
 

@@ -64,6 +64,7 @@ class Fis {
   };
   double aggregate(const Firing& f, double y) const;
   double exact_min_max_centroid(const Firing& f) const;
+  double partition_min_max_centroid(const Firing& f) const;
   double sampled_centroid(const Firing& f) const;
 
   std::array<Triangle, kMaxInputSets> in1_, in2_;
@@ -72,6 +73,10 @@ class Fis {
   int n1_, n2_, no_;
   Inference inference_;
   Defuzzifier defuzzifier_;
+  /// Output sets sorted by peak, each with its feet at the neighbouring peaks: then at most
+  /// two sets overlap between consecutive peaks, and the exact centroid needs only the
+  /// intervals next to the fired sets.
+  bool output_partition_ = false;
   double lo_, hi_;
 };
 

@@ -18,15 +18,17 @@ struct InverseKinematics {
 /// theta_i = alpha_i + sigma_i psi_i (paper Eq. 1-10, ERRATA Eq. 2), alpha_i in (-pi, pi].
 InverseKinematics inverse_kinematics(const Manipulator& m, const Pose& p);
 
-/// Every point and angle of the mechanism for a consistent (q, p).
+/// Every point and direction of the mechanism for a consistent (q, p). Angles enter through
+/// their unit vectors (u(theta_i), u(Phi_i), n_i = u(beta_i)), so that sin(beta_i - theta_i)
+/// = u(theta_i) x n_i and cos(beta_i - theta_i) = u(theta_i) . n_i need no trigonometry.
 struct Configuration {
   Vec3 q = Vec3::Zero();  ///< theta_i
   Pose p = Pose::Zero();
-  Vec3 beta = Vec3::Zero();  ///< distal link angles
-  Vec3 Phi = Vec3::Zero();   ///< platform joint directions
-  std::array<Vec2, 3> E;     ///< elbows
-  std::array<Vec2, 3> C;     ///< platform joints
-  std::array<Vec2, 3> n;     ///< n_i = (C_i - E_i) / l2 = u(beta_i) when closed
+  std::array<Vec2, 3> u_theta;  ///< u(theta_i), along the proximal links
+  std::array<Vec2, 3> u_Phi;    ///< u(Phi_i), from C_i towards P
+  std::array<Vec2, 3> E;        ///< elbows
+  std::array<Vec2, 3> C;        ///< platform joints
+  std::array<Vec2, 3> n;        ///< n_i = (C_i - E_i) / |C_i - E_i| = u(beta_i)
 };
 
 Configuration configuration(const Manipulator& m, const Vec3& q, const Pose& p);
@@ -39,6 +41,8 @@ Mat3 jacobian_x(const Manipulator& m, const Configuration& c);
 /// J_q = diag(l1 sin(beta_i - theta_i)).
 Vec3 jacobian_q_diagonal(const Manipulator& m, const Configuration& c);
 
+/// Distal link angles beta_i = atan2(C_i - E_i).
+Vec3 distal_angles(const Configuration& c);
 /// Passive joint angles wrapped to (-pi, pi]: gamma_i = beta_i - theta_i, delta_i = phi - beta_i.
 Vec3 elbow_angles(const Configuration& c);
 Vec3 platform_joint_angles(const Configuration& c);
