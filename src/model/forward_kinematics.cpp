@@ -17,19 +17,15 @@ NewtonResult forward_kinematics_newton(const Manipulator& m, const Vec3& q, cons
   for (int i = 0; i < 3; ++i) E[i] = m.base_point(i) + m.l1 * u(q(i));
   NewtonResult r;
   r.p = guess;
-  // u(Phi_i) = R(phi) u(Phi_i - phi): one sine and cosine per iteration, not three.
-  std::array<Vec2, 3> offset;
-  for (int i = 0; i < 3; ++i) offset[i] = u(platform_joint_angle(i, 0.0));
   for (r.iterations = 1; r.iterations <= max_iterations; ++r.iterations) {
     Vec3 F, dist;
     Mat3 J;  // dF/dp, row i = 2 (C_i - E_i)^T [I, -l3 u'(Phi_i)]
-    const double cp = std::cos(r.p.z()), sp = std::sin(r.p.z());
+    const std::array<Vec2, 3> uPhi = platform_joint_directions(r.p.z());
     for (int i = 0; i < 3; ++i) {
-      const Vec2 uPhi(cp * offset[i].x() - sp * offset[i].y(), sp * offset[i].x() + cp * offset[i].y());
-      const Vec2 d = Vec2(r.p.x(), r.p.y()) - m.l3 * uPhi - E[i];
+      const Vec2 d = Vec2(r.p.x(), r.p.y()) - m.l3 * uPhi[i] - E[i];
       dist(i) = d.norm();
       F(i) = d.squaredNorm() - m.l2 * m.l2;
-      J.row(i) << 2.0 * d.x(), 2.0 * d.y(), -2.0 * m.l3 * d.dot(perp(uPhi));
+      J.row(i) << 2.0 * d.x(), 2.0 * d.y(), -2.0 * m.l3 * d.dot(perp(uPhi[i]));
     }
     const double residual = (dist.array() - m.l2).abs().maxCoeff();
     if (residual < kRoundingLevel) {

@@ -7,10 +7,10 @@ namespace rrr {
 
 InverseKinematics inverse_kinematics(const Manipulator& m, const Pose& p) {
   InverseKinematics r;
+  const std::array<Vec2, 3> uPhi = platform_joint_directions(p.z());
   for (int i = 0; i < 3; ++i) {
-    const double Phi = platform_joint_angle(i, p.z());
     // d_i = C_i - O_i (Eq. 9-10)
-    const Vec2 d = Vec2(p.x(), p.y()) - m.l3 * u(Phi) - m.base_point(i);
+    const Vec2 d = Vec2(p.x(), p.y()) - m.l3 * uPhi[i] - m.base_point(i);
     const double dn = d.norm();
     const double alpha = std::atan2(d.y(), d.x());
     const double c = (m.l1 * m.l1 - m.l2 * m.l2 + dn * dn) / (2.0 * m.l1 * dn);
@@ -28,9 +28,9 @@ Configuration configuration(const Manipulator& m, const Vec3& q, const Pose& p) 
   c.q = q;
   c.p = p;
   const Vec2 P(p.x(), p.y());
+  c.u_Phi = platform_joint_directions(p.z());
   for (int i = 0; i < 3; ++i) {
     c.u_theta[i] = u(q(i));
-    c.u_Phi[i] = u(platform_joint_angle(i, p.z()));
     c.E[i] = m.base_point(i) + m.l1 * c.u_theta[i];
     c.C[i] = P - m.l3 * c.u_Phi[i];
     c.n[i] = (c.C[i] - c.E[i]).normalized();
@@ -41,9 +41,10 @@ Configuration configuration(const Manipulator& m, const Vec3& q, const Pose& p) 
 Vec3 closure_residual(const Manipulator& m, const Vec3& q, const Pose& p) {
   Vec3 r;
   const Vec2 P(p.x(), p.y());
+  const std::array<Vec2, 3> uPhi = platform_joint_directions(p.z());
   for (int i = 0; i < 3; ++i) {
     const Vec2 E = m.base_point(i) + m.l1 * u(q(i));
-    const Vec2 C = P - m.l3 * u(platform_joint_angle(i, p.z()));
+    const Vec2 C = P - m.l3 * uPhi[i];
     r(i) = (C - E).norm() - m.l2;
   }
   return r;

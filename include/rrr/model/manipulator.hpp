@@ -45,4 +45,16 @@ inline double platform_joint_angle(int i, double phi) {
   return phi + kOffset[i];
 }
 
+/// u(Phi_i) for i = 0, 1, 2 with one sine and cosine: u(Phi_i) = R(phi) u(Phi_i(0)).
+inline std::array<Vec2, 3> platform_joint_directions(double phi) {
+  // u(pi/6), u(5 pi/6), u(-pi/2)
+  constexpr double h = 0.86602540378443864676;  // sqrt(3) / 2
+  static const Vec2 kOffset[3] = {{h, 0.5}, {-h, 0.5}, {0.0, -1.0}};
+  const double c = std::cos(phi), s = std::sin(phi);
+  std::array<Vec2, 3> d;
+  for (int i = 0; i < 3; ++i)
+    d[i] = {c * kOffset[i].x() - s * kOffset[i].y(), s * kOffset[i].x() + c * kOffset[i].y()};
+  return d;
+}
+
 }  // namespace rrr
