@@ -46,7 +46,7 @@ target_link_libraries(rrr_sim PUBLIC rrr_control
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
           SUNDIALS::sunnonlinsolfixedpoint_shared)
 
-add_library(rrr_tuning src/tuning/level1.cpp)
+add_library(rrr_tuning src/tuning/level1.cpp src/tuning/ga.cpp)
 target_link_libraries(rrr_tuning PUBLIC rrr_sim NLopt::nlopt Threads::Threads)
 
 add_library(rrr_io src/io/config.cpp src/io/config_writer.cpp src/io/factory.cpp

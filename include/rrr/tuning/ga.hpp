@@ -1,0 +1,113 @@
+// A genetic algorithm after MATLAB's ga (the paper's Table 1): elitism, heuristic crossover,
+// adaptive-feasible mutation, stochastic uniform selection on rank-scaled fitness, and a
+// penalty for one nonlinear constraint. Generic: it knows nothing of manipulators. Genes are
+// kept inside bounds and linear inequalities; optionally on a 2^-bits grid.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace rrr::ga {
+
+using Genes = std::vector<double>;
+
+/// One candidate's objective and its nonlinear-constraint violation (0 = feasible).
+struct Evaluation {
+  double objective = 0.0;
+  double violation = 0.0;
+};
+
+/// "Evaluate these candidates": the one interface a parallel backend implements. Results must
+/// depend on the genes only (not on order or batching), so runs are reproducible.
+class Evaluator {
+ public:
+  virtual ~Evaluator() = default;
+  virtual std::vector<Evaluation> evaluate(const std::vector<Genes>& candidates) = 0;
+};
+
+/// a . x <= b
+struct LinearConstraint {
+  std::vector<double> a;
+  double b = 0.0;
+};
+
+struct Problem {
+  std::vector<double> lower, upper;
+  std::vector<LinearConstraint> linear;
+  bool feasible(const Genes& x) const;
+  size_t dimension() const { return lower.size(); }
+};
+
+struct Options {
+  int population = 100;
+  int generations = 100;
+  int elite = 2;
+  double crossover_fraction = 0.8;
+  double crossover_ratio = 1.2;  ///< heuristic crossover R: child = worse + R (better - worse)
+  int bits = 0;                  ///< > 0: genes on the grid k 2^-bits
+  double penalty_initial = 10.0;
+  double penalty_factor = 100.0;
+  int stall_generations = 50;    ///< stop when the best has not improved for this many
+  double stall_tolerance = 1e-12;
+  uint64_t seed = 1;
+};
+
+struct Individual {
+  Genes x;
+  Evaluation e;
+};
+
+/// Everything needed to continue a run: a checkpoint is this state, serialised.
+struct State {
+  int generation = 0;
+  long evaluations = 0;
+  double penalty = 10.0;   ///< weight of the constraint violation in the fitness
+  double step = 1.0;       ///< adaptive-feasible mutation's step, relative to the bounds
+  int stall = 0;           ///< generations without improvement of the best
+  double best_score = 0.0; ///< best penalised fitness so far
+  uint64_t rng[4] = {0, 0, 0, 0};
+  std::vector<Individual> population;
+};
+
+/// One history row.
+struct Report {
+  int generation = 0;
+  long evaluations = 0;
+  double best_fitness = 0.0;  ///< objective of the best individual (penalised if infeasible)
+  double mean_fitness = 0.0;  ///< mean penalised fitness of the population
+  Genes best;
+  double feasible_fraction = 0.0;
+};
+
+class GeneticAlgorithm {
+ public:
+  GeneticAlgorithm(Problem problem, Options options);
+
+  /// A random feasible population, evaluated: generation 0.
+  State start(Evaluator& evaluator) const;
+  /// One generation: selection, elites, crossover, mutation, evaluation, adaptation.
+  void advance(State& state, Evaluator& evaluator) const;
+  bool finished(const State& state) const;
+
+  /// Penalised fitness, the quantity ranked: objective, plus penalty * violation if infeasible.
+  double score(const State& state, const Individual& i) const;
+  /// The best individual: a feasible one with the least objective if any, else least score.
+  const Individual& best(const State& state) const;
+  Report report(const State& state) const;
+
+  const Problem& problem() const { return problem_; }
+  const Options& options() const { return options_; }
+
+ private:
+  Genes quantise(Genes x) const;
+  Problem problem_;
+  Options options_;
+};
+
+/// Text form of a state, exact (hexadecimal floating point), for checkpoints.
+std::string serialise(const State& state);
+/// Throws std::runtime_error on a malformed text.
+State deserialise(const std::string& text);
+
+}  // namespace rrr::ga

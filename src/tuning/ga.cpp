@@ -1,0 +1,302 @@
+#include "rrr/tuning/ga.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+namespace rrr::ga {
+
+namespace {
+
+/// xoshiro256** (Blackman and Vigna): small, fast, and the same on every platform and
+/// standard library, so a seed means the same run everywhere.
+struct Random {
+  uint64_t* s;
+  static uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+  uint64_t next() {
+    const uint64_t result = rotl(s[1] * 5, 7) * 9, t = s[1] << 17;
+    s[2] ^= s[0];
+    s[3] ^= s[1];
+    s[1] ^= s[2];
+    s[0] ^= s[3];
+    s[2] ^= t;
+    s[3] = rotl(s[3], 45);
+    return result;
+  }
+  /// Uniform on [0, 1).
+  double uniform() { return double(next() >> 11) * 0x1.0p-53; }
+  double uniform(double a, double b) { return a + (b - a) * uniform(); }
+  size_t index(size_t n) { return size_t(uniform() * double(n)); }
+  /// Standard normal by Box-Muller.
+  double normal() {
+    const double u1 = 1.0 - uniform(), u2 = uniform();
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+  }
+};
+
+void seed_state(uint64_t seed, uint64_t s[4]) {
+  // splitmix64 spreads the seed over the state.
+  for (int i = 0; i < 4; ++i) {
+    uint64_t z = (seed += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    s[i] = z ^ (z >> 31);
+  }
+}
+
+}  // namespace
+
+bool Problem::feasible(const Genes& x) const {
+  for (size_t i = 0; i < x.size(); ++i)
+    if (!(x[i] >= lower[i] && x[i] <= upper[i])) return false;
+  for (const LinearConstraint& c : linear) {
+    double ax = 0.0;
+    for (size_t i = 0; i < x.size(); ++i) ax += c.a[i] * x[i];
+    if (ax > c.b + 1e-12) return false;
+  }
+  return true;
+}
+
+GeneticAlgorithm::GeneticAlgorithm(Problem problem, Options options)
+    : problem_(std::move(problem)), options_(options) {
+  if (options_.population < 2 || options_.elite >= options_.population)
+    throw std::invalid_argument("ga: population must exceed the elite count");
+}
+
+Genes GeneticAlgorithm::quantise(Genes x) const {
+  if (options_.bits <= 0) return x;
+  const double q = std::ldexp(1.0, options_.bits);
+  for (double& v : x) v = std::round(v * q) / q;
+  return x;
+}
+
+double GeneticAlgorithm::score(const State& s, const Individual& i) const {
+  return i.e.violation > 0.0 ? i.e.objective + s.penalty * i.e.violation : i.e.objective;
+}
+
+const Individual& GeneticAlgorithm::best(const State& s) const {
+  const Individual* b = nullptr;
+  for (const Individual& i : s.population)
+    if (i.e.violation <= 0.0 && (!b || i.e.objective < b->e.objective)) b = &i;
+  if (b) return *b;
+  for (const Individual& i : s.population)
+    if (!b || score(s, i) < score(s, *b)) b = &i;
+  return *b;
+}
+
+State GeneticAlgorithm::start(Evaluator& evaluator) const {
+  State s;
+  seed_state(options_.seed, s.rng);
+  s.penalty = options_.penalty_initial;
+  Random rng{s.rng};
+  std::vector<Genes> xs;
+  const size_t n = problem_.dimension();
+  while (int(xs.size()) < options_.population) {
+    Genes x(n);
+    for (size_t i = 0; i < n; ++i) x[i] = rng.uniform(problem_.lower[i], problem_.upper[i]);
+    x = quantise(x);
+    if (problem_.feasible(x)) xs.push_back(x);
+  }
+  const std::vector<Evaluation> e = evaluator.evaluate(xs);
+  for (size_t k = 0; k < xs.size(); ++k) s.population.push_back({xs[k], e[k]});
+  s.evaluations = long(xs.size());
+  s.best_score = score(s, best(s));
+  return s;
+}
+
+bool GeneticAlgorithm::finished(const State& s) const {
+  return s.generation >= options_.generations || s.stall >= options_.stall_generations;
+}
+
+void GeneticAlgorithm::advance(State& s, Evaluator& evaluator) const {
+  Random rng{s.rng};
+  const int P = options_.population;
+  const size_t n = problem_.dimension();
+
+  // Rank by penalised fitness (ties by position: deterministic).
+  std::vector<size_t> order(s.population.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return score(s, s.population[a]) < score(s, s.population[b]);
+  });
+
+  const int n_elite = options_.elite;
+  const int n_cross = int(std::round(options_.crossover_fraction * (P - n_elite)));
+  const int n_mut = P - n_elite - n_cross;
+  const int n_parents = 2 * n_cross + n_mut;
+
+  // Rank scaling (expectation proportional to 1 / sqrt(rank)), then stochastic uniform
+  // selection: one random start, parents at equal steps along the expectations' line.
+  std::vector<double> expectation(order.size());
+  double total = 0.0;
+  for (size_t r = 0; r < order.size(); ++r) total += expectation[r] = 1.0 / std::sqrt(double(r + 1));
+  std::vector<size_t> parents;
+  const double stride = total / n_parents;
+  double mark = rng.uniform() * stride, cumulative = 0.0;
+  for (size_t r = 0; r < order.size() && int(parents.size()) < n_parents; ++r) {
+    cumulative += expectation[r];
+    while (mark < cumulative && int(parents.size()) < n_parents) {
+      parents.push_back(order[r]);
+      mark += stride;
+    }
+  }
+  while (int(parents.size()) < n_parents) parents.push_back(order.front());
+  // Shuffle so that pairs are not neighbours in rank (Fisher-Yates).
+  for (size_t i = parents.size(); i > 1; --i) std::swap(parents[i - 1], parents[rng.index(i)]);
+
+  std::vector<Genes> children;
+  size_t p = 0;
+  for (int k = 0; k < n_cross; ++k) {
+    const Individual& a = s.population[parents[p++]];
+    const Individual& b = s.population[parents[p++]];
+    const bool a_better = score(s, a) <= score(s, b);
+    const Genes& better = a_better ? a.x : b.x;
+    const Genes& worse = a_better ? b.x : a.x;
+    // Heuristic crossover, shortened by halves until the child is feasible.
+    Genes child = better;
+    for (double R = options_.crossover_ratio; R > 1e-3; R *= 0.5) {
+      Genes c(n);
+      for (size_t i = 0; i < n; ++i) c[i] = worse[i] + R * (better[i] - worse[i]);
+      c = quantise(c);
+      if (problem_.feasible(c)) {
+        child = c;
+        break;
+      }
+    }
+    children.push_back(child);
+  }
+  for (int k = 0; k < n_mut; ++k) {
+    const Genes& parent = s.population[parents[p++]].x;
+    // Adaptive-feasible mutation: a random direction (a coordinate axis or a random unit
+    // vector), the current step scaled to the bounds, halved until the child is feasible.
+    Genes d(n, 0.0);
+    if (rng.uniform() < 0.5) {
+      d[rng.index(n)] = rng.uniform() < 0.5 ? -1.0 : 1.0;
+    } else {
+      double norm = 0.0;
+      for (double& v : d) {
+        v = rng.normal();
+        norm += v * v;
+      }
+      for (double& v : d) v /= std::sqrt(norm);
+    }
+    const double length = s.step * rng.uniform(0.5, 1.0);
+    Genes child = parent;
+    for (double t = length; t > 1e-9; t *= 0.5) {
+      Genes c(n);
+      for (size_t i = 0; i < n; ++i) c[i] = parent[i] + t * d[i] * (problem_.upper[i] - problem_.lower[i]);
+      c = quantise(c);
+      if (problem_.feasible(c)) {
+        child = c;
+        break;
+      }
+    }
+    children.push_back(child);
+  }
+
+  const std::vector<Evaluation> e = evaluator.evaluate(children);
+  std::vector<Individual> next;
+  for (int k = 0; k < n_elite; ++k) next.push_back(s.population[order[size_t(k)]]);
+  for (size_t k = 0; k < children.size(); ++k) next.push_back({children[k], e[k]});
+  s.population = std::move(next);
+  s.evaluations += long(children.size());
+  ++s.generation;
+
+  // Penalty: raise it while the best-ranked individual still violates the constraint.
+  const Individual* top = &s.population.front();
+  for (const Individual& i : s.population)
+    if (score(s, i) < score(s, *top)) top = &i;
+  if (top->e.violation > 0.0) s.penalty = std::min(1e15, s.penalty * options_.penalty_factor);
+
+  // Mutation step: grow after an improving generation, shrink after a stalled one (never
+  // below the grid's resolution).
+  const double now = score(s, best(s));
+  const double floor = options_.bits > 0 ? std::ldexp(1.0, -options_.bits) : 1e-6;
+  if (now < s.best_score - options_.stall_tolerance) {
+    s.best_score = now;
+    s.stall = 0;
+    s.step = std::min(1.0, 2.0 * s.step);
+  } else {
+    ++s.stall;
+    s.step = std::max(floor, 0.5 * s.step);
+  }
+}
+
+Report GeneticAlgorithm::report(const State& s) const {
+  Report r;
+  r.generation = s.generation;
+  r.evaluations = s.evaluations;
+  const Individual& b = best(s);
+  r.best_fitness = score(s, b);
+  r.best = b.x;
+  double sum = 0.0;
+  int feasible = 0;
+  for (const Individual& i : s.population) {
+    sum += score(s, i);
+    feasible += i.e.violation <= 0.0;
+  }
+  r.mean_fitness = sum / double(s.population.size());
+  r.feasible_fraction = double(feasible) / double(s.population.size());
+  return r;
+}
+
+namespace {
+std::string hex(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%a", v);
+  return buf;
+}
+double read_hex(std::istream& in) {
+  std::string w;
+  if (!(in >> w)) throw std::runtime_error("checkpoint: truncated");
+  char* end = nullptr;
+  const double v = std::strtod(w.c_str(), &end);
+  if (*end != '\0') throw std::runtime_error("checkpoint: bad number '" + w + "'");
+  return v;
+}
+}  // namespace
+
+std::string serialise(const State& s) {
+  std::ostringstream o;
+  o << "ga-state 1\n"
+    << s.generation << " " << s.evaluations << " " << hex(s.penalty) << " " << hex(s.step) << " "
+    << s.stall << " " << hex(s.best_score) << "\n"
+    << s.rng[0] << " " << s.rng[1] << " " << s.rng[2] << " " << s.rng[3] << "\n"
+    << s.population.size() << " " << (s.population.empty() ? 0 : s.population[0].x.size())
+    << "\n";
+  for (const Individual& i : s.population) {
+    for (double v : i.x) o << hex(v) << " ";
+    o << hex(i.e.objective) << " " << hex(i.e.violation) << "\n";
+  }
+  return o.str();
+}
+
+State deserialise(const std::string& text) {
+  std::istringstream in(text);
+  std::string tag;
+  int version = 0;
+  if (!(in >> tag >> version) || tag != "ga-state" || version != 1)
+    throw std::runtime_error("checkpoint: not a ga-state 1 record");
+  State s;
+  if (!(in >> s.generation >> s.evaluations)) throw std::runtime_error("checkpoint: truncated");
+  s.penalty = read_hex(in);
+  s.step = read_hex(in);
+  if (!(in >> s.stall)) throw std::runtime_error("checkpoint: truncated");
+  s.best_score = read_hex(in);
+  size_t count = 0, dim = 0;
+  if (!(in >> s.rng[0] >> s.rng[1] >> s.rng[2] >> s.rng[3] >> count >> dim))
+    throw std::runtime_error("checkpoint: truncated");
+  for (size_t k = 0; k < count; ++k) {
+    Individual i;
+    for (size_t d = 0; d < dim; ++d) i.x.push_back(read_hex(in));
+    i.e.objective = read_hex(in);
+    i.e.violation = read_hex(in);
+    s.population.push_back(i);
+  }
+  return s;
+}
+
+}  // namespace rrr::ga

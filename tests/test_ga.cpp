@@ -1,0 +1,126 @@
+#include <cmath>
+#include <functional>
+
+#include "rrr/tuning/ga.hpp"
+#include "support.hpp"
+
+using namespace rrr::ga;
+
+namespace {
+
+/// Evaluates a plain function, one candidate at a time.
+struct FunctionEvaluator : Evaluator {
+  std::function<Evaluation(const Genes&)> f;
+  long calls = 0;
+  explicit FunctionEvaluator(std::function<Evaluation(const Genes&)> g) : f(std::move(g)) {}
+  std::vector<Evaluation> evaluate(const std::vector<Genes>& xs) override {
+    std::vector<Evaluation> out;
+    for (const Genes& x : xs) out.push_back(f(x)), ++calls;
+    return out;
+  }
+};
+
+Individual solve(const Problem& p, Options o, FunctionEvaluator& ev) {
+  const GeneticAlgorithm ga(p, o);
+  State s = ga.start(ev);
+  while (!ga.finished(s)) ga.advance(s, ev);
+  return ga.best(s);
+}
+
+Problem box(int n, double lo, double hi) {
+  Problem p;
+  p.lower.assign(size_t(n), lo);
+  p.upper.assign(size_t(n), hi);
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("GA finds the minimum of a shifted sphere", "[ga]") {
+  FunctionEvaluator ev([](const Genes& x) {
+    double f = 0.0;
+    for (size_t i = 0; i < x.size(); ++i) f += std::pow(x[i] - 0.3 * double(i + 1) + 0.5, 2);
+    return Evaluation{f, 0.0};
+  });
+  Options o;
+  o.population = 50;
+  o.generations = 150;
+  const Individual best = solve(box(4, -2.0, 2.0), o, ev);
+  for (size_t i = 0; i < 4; ++i) CHECK(best.x[i] == Approx(0.3 * double(i + 1) - 0.5).margin(2e-3));
+}
+
+TEST_CASE("GA finds the global minimum of Rastrigin's function in 2-D", "[ga]") {
+  FunctionEvaluator ev([](const Genes& x) {
+    double f = 10.0 * double(x.size());
+    for (double v : x) f += v * v - 10.0 * std::cos(2.0 * rrr::kPi * v);
+    return Evaluation{f, 0.0};
+  });
+  Options o;
+  o.population = 100;
+  o.generations = 200;
+  const Individual best = solve(box(2, -5.12, 5.12), o, ev);
+  INFO("best " << best.x[0] << ", " << best.x[1] << ": " << best.e.objective);
+  CHECK(best.e.objective < 1e-3);  // the next local minima lie at f ~ 1
+}
+
+TEST_CASE("GA keeps linear constraints and meets a nonlinear one through the penalty",
+          "[ga]") {
+  // Minimise -(x + y) on [0, 1]^2 with y - x <= 0.2 (linear) and x^2 + y^2 <= 1 (nonlinear):
+  // the optimum is on the circle at x = y = 1 / sqrt(2), -(x + y) = -sqrt(2).
+  Problem p = box(2, 0.0, 1.0);
+  p.linear.push_back({{-1.0, 1.0}, 0.2});
+  bool linear_held = true;
+  FunctionEvaluator ev([&](const Genes& x) {
+    linear_held = linear_held && x[1] - x[0] <= 0.2 + 1e-12;
+    return Evaluation{-(x[0] + x[1]), std::max(0.0, x[0] * x[0] + x[1] * x[1] - 1.0)};
+  });
+  Options o;
+  o.population = 60;
+  o.generations = 200;
+  const Individual best = solve(p, o, ev);
+  CHECK(linear_held);
+  CHECK(best.e.violation == 0.0);
+  CHECK(best.e.objective == Approx(-std::sqrt(2.0)).margin(2e-3));
+}
+
+TEST_CASE("Quantised genes stay on the 2^-bits grid", "[ga]") {
+  FunctionEvaluator ev([](const Genes& x) {
+    for (double v : x) REQUIRE(v * 64.0 == std::round(v * 64.0));
+    return Evaluation{std::pow(x[0] - 0.3, 2) + std::pow(x[1] - 0.71, 2), 0.0};
+  });
+  Options o;
+  o.population = 30;
+  o.generations = 40;
+  o.bits = 6;
+  const Individual best = solve(box(2, 0.0, 1.0), o, ev);
+  CHECK(best.x[0] == 19.0 / 64.0);  // the grid points nearest 0.3 and 0.71
+  CHECK(best.x[1] == 45.0 / 64.0);
+}
+
+TEST_CASE("Same seed, same run; a resumed run equals an uninterrupted one", "[ga]") {
+  auto f = [](const Genes& x) {
+    return Evaluation{std::pow(x[0] - 0.2, 2) + std::abs(x[1] + 0.4) + std::sin(5 * x[0] * x[1]),
+                      std::max(0.0, x[0] + x[1] - 0.5)};
+  };
+  Options o;
+  o.population = 20;
+  o.generations = 30;
+  o.seed = 42;
+  const GeneticAlgorithm ga(box(2, -1.0, 1.0), o);
+  FunctionEvaluator e1(f), e2(f);
+  State a = ga.start(e1);
+  while (!ga.finished(a)) ga.advance(a, e1);
+
+  State b = ga.start(e2);
+  for (int k = 0; k < 11; ++k) ga.advance(b, e2);
+  State resumed = deserialise(serialise(b));  // as through a checkpoint file
+  REQUIRE(serialise(resumed) == serialise(b));
+  while (!ga.finished(resumed)) ga.advance(resumed, e2);
+  CHECK(serialise(resumed) == serialise(a));
+
+  o.seed = 43;
+  const GeneticAlgorithm other(box(2, -1.0, 1.0), o);
+  FunctionEvaluator e3(f);
+  State c = other.start(e3);
+  CHECK(serialise(c) != serialise(ga.start(e3)));
+}
