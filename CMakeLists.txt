@@ -46,16 +46,17 @@ target_link_libraries(rrr_sim PUBLIC rrr_control
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
           SUNDIALS::sunnonlinsolfixedpoint_shared)
 
-add_library(rrr_tuning src/tuning/level1.cpp src/tuning/ga.cpp)
+add_library(rrr_tuning src/tuning/level1.cpp src/tuning/ga.cpp src/tuning/breakpoint_problem.cpp
+                       src/tuning/threaded_evaluator.cpp src/tuning/nlopt_search.cpp)
 target_link_libraries(rrr_tuning PUBLIC rrr_sim NLopt::nlopt Threads::Threads)
 
 add_library(rrr_io src/io/config.cpp src/io/config_writer.cpp src/io/factory.cpp
-                   src/io/csv.cpp src/io/results.cpp src/io/fis_export.cpp src/io/runner.cpp
+                   src/io/csv.cpp src/io/results.cpp src/io/fis_export.cpp src/io/runner.cpp src/io/tuner.cpp
                    ${CMAKE_BINARY_DIR}/generated/embedded_config.cpp)
 target_link_libraries(rrr_io PUBLIC rrr_tuning yaml-cpp)
 target_compile_definitions(rrr_io PUBLIC RRR_VERSION="${PROJECT_VERSION}")
 
-add_executable(rrr-sim src/cli/main.cpp src/cli/cmd_run.cpp src/cli/cmd_kinematics.cpp
+add_executable(rrr-sim src/cli/main.cpp src/cli/cmd_run.cpp src/cli/cmd_tune.cpp src/cli/cmd_kinematics.cpp
                        src/cli/cmd_fis.cpp src/cli/cmd_config.cpp)
 target_link_libraries(rrr-sim PRIVATE rrr_io CLI11::CLI11)
 

@@ -93,7 +93,7 @@ TEST_CASE("The linear-like FLC tracks like its PD while nothing saturates", "[co
   REQUIRE(pd.complete);
   // S_e from the PD's own e_max would put |e_hat| = 1 at the peak; a 25 % margin keeps both
   // inputs strictly inside the universe, as the comparison requires.
-  const FuzzyScaling sc = level1_scaling(kp, kd, 1.25 * compute_metrics(pd).e_max);
+  const FuzzyScaling sc = level1_scaling(kp, kd, 1.25 * pd.metrics.e_max);
   const Breakpoints uniform{1.0 / 3.0, 2.0 / 3.0};
   const SimulationResult fl = simulate(m, kPaperCircle, fuzzy_law(sc, uniform, uniform, Inference::ProductSum), s);
   REQUIRE(fl.complete);
@@ -150,7 +150,7 @@ TEST_CASE("A torque limit clamps every motor's torque", "[control]") {
   const SimulationResult r = simulate(m, kPaperCircle, limited, SimulationSettings{});
   INFO(r.status);
   REQUIRE(r.complete);
-  const RunMetrics mt = compute_metrics(r);
+  const RunMetrics& mt = r.metrics;
   REQUIRE(mt.max_abs_tau_all == Approx(1.0).margin(1e-15));
 }
 
@@ -163,13 +163,13 @@ TEST_CASE("The paper's case agrees with the independent figures of model.md sect
   REQUIRE(runs[1].result.complete);
   // Three significant figures as printed in model.md: PD 0.0427 m at 1.32 N m, e_max 0.1003;
   // fuzzy PD with Tables 2-3: 0.0295 m at 1.10 N m.
-  CHECK(runs[0].metrics.max_e_xy == Approx(0.0427).margin(5e-5));
-  CHECK(runs[0].metrics.max_abs_tau_all == Approx(1.32).margin(5e-3));
-  CHECK(runs[0].metrics.e_max == Approx(0.1003).margin(5e-5));
-  CHECK(runs[1].metrics.max_e_xy == Approx(0.0295).margin(5e-5));
-  CHECK(runs[1].metrics.max_abs_tau_all == Approx(1.10).margin(5e-3));
+  CHECK(runs[0].result.metrics.max_e_xy == Approx(0.0427).margin(5e-5));
+  CHECK(runs[0].result.metrics.max_abs_tau_all == Approx(1.32).margin(5e-3));
+  CHECK(runs[0].result.metrics.e_max == Approx(0.1003).margin(5e-5));
+  CHECK(runs[1].result.metrics.max_e_xy == Approx(0.0295).margin(5e-5));
+  CHECK(runs[1].result.metrics.max_abs_tau_all == Approx(1.10).margin(5e-3));
   // Level 1 on this PD run: (9.97, 0.997, 2.006).
-  const FuzzyScaling s = level1_scaling(10.0, 1.0, runs[0].metrics.e_max);
+  const FuzzyScaling s = level1_scaling(10.0, 1.0, runs[0].result.metrics.e_max);
   CHECK(s.se == Approx(9.97).margin(5e-3));
   CHECK(s.sce == Approx(0.997).margin(5e-4));
   CHECK(s.su == Approx(2.006).margin(5e-4));

@@ -19,7 +19,7 @@ void print_table(const std::vector<ControllerRun>& runs) {
   std::printf("%-16s %12s %12s %10s %10s %10s %10s  %s\n", "controller", "max_e_xy[m]",
               "rms_e_xy[m]", "|tau1|[Nm]", "|tau2|[Nm]", "|tau3|[Nm]", "|tau|[Nm]", "status");
   for (const ControllerRun& r : runs) {
-    const RunMetrics& m = r.metrics;
+    const RunMetrics& m = r.result.metrics;
     std::printf("%-16s %12.6f %12.6f %10.4f %10.4f %10.4f %10.4f  %s\n", r.name.c_str(),
                 m.max_e_xy, m.rms_e_xy, m.max_abs_tau(0), m.max_abs_tau(1), m.max_abs_tau(2),
                 m.max_abs_tau_all, r.result.complete ? "ok" : "incomplete");

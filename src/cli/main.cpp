@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   cli::Action action;
   cli::setup_run(app, action);
+  cli::setup_tune(app, action);
   cli::setup_ik(app, action);
   cli::setup_fk(app, action);
   cli::setup_fis(app, action);

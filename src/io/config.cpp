@@ -443,10 +443,10 @@ void read_tuning(Reader& r, const YAML::Node& node, TuningConfig& t) {
   Section s(r, node, "tuning",
             {"controller", "algorithm", "population", "generations", "elite",
              "crossover_fraction", "crossover_ratio", "bits", "penalty", "torque_bound", "seed",
-             "threads"});
+             "threads", "stall_generations", "polish"});
   t.controller = s.text("controller", t.controller);
   t.algorithm = s.text("algorithm", t.algorithm,
-                       {"ga", "isres", "esch", "crs2", "direct-l", "direct", "mlsl", "stogo"});
+                       {"ga", "isres", "esch", "crs2", "direct-l", "direct", "mlsl"});
   t.population = s.integer("population", t.population, 2);
   t.generations = s.integer("generations", t.generations, 1);
   t.elite = s.integer("elite", t.elite, 0);
@@ -473,6 +473,8 @@ void read_tuning(Reader& r, const YAML::Node& node, TuningConfig& t) {
   }
   t.seed = s.integer("seed", t.seed, 0);
   t.threads = s.integer("threads", t.threads, 0);
+  t.stall_generations = s.integer("stall_generations", t.stall_generations, 1);
+  t.polish = s.text("polish", t.polish, {"none", "cobyla", "bobyqa"});
 }
 
 /// Applies "a.b.0.c=VALUE" to the document.

@@ -163,6 +163,8 @@ std::string resolved_config_yaml(const Config& c) {
     num(e, g.torque_bound);
   e << YAML::Key << "seed" << YAML::Value << g.seed;
   e << YAML::Key << "threads" << YAML::Value << g.threads;
+  e << YAML::Key << "stall_generations" << YAML::Value << g.stall_generations;
+  e << YAML::Key << "polish" << YAML::Value << g.polish;
   e << YAML::EndMap;
 
   e << YAML::Key << "output" << YAML::Value << YAML::BeginMap << YAML::Key << "dir"

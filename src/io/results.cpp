@@ -111,7 +111,7 @@ std::string summary_csv(const std::vector<ControllerRun>& runs) {
       "controller,max_e_xy,rms_e_xy,max_abs_e_q1,max_abs_e_q2,max_abs_e_q3,max_abs_tau1,"
       "max_abs_tau2,max_abs_tau3,max_abs_tau,rhs_evals,wall_s,status\n";
   for (const ControllerRun& c : runs) {
-    const RunMetrics& m = c.metrics;
+    const RunMetrics& m = c.result.metrics;
     s += csv_field(c.name);
     for (double v : {m.max_e_xy, m.rms_e_xy, m.max_abs_e_q(0), m.max_abs_e_q(1), m.max_abs_e_q(2),
                      m.max_abs_tau(0), m.max_abs_tau(1), m.max_abs_tau(2), m.max_abs_tau_all})
@@ -172,7 +172,7 @@ std::string summary_json(const std::vector<ControllerRun>& runs, const std::stri
   std::string s = "{\n  \"rrr_sim_version\": " + json_string(RRR_VERSION) + ",\n  \"controllers\": [";
   for (size_t k = 0; k < runs.size(); ++k) {
     const ControllerRun& c = runs[k];
-    const RunMetrics& m = c.metrics;
+    const RunMetrics& m = c.result.metrics;
     auto vec = [](const Vec3& v) {
       return "[" + json_number(v(0)) + ", " + json_number(v(1)) + ", " + json_number(v(2)) + "]";
     };

@@ -13,7 +13,6 @@ ControllerRun run_controller(const Config& config, const ControllerConfig& contr
   ControllerRun run;
   run.name = controller.name;
   run.result = simulate(config.manipulator, *trajectory, law, config.simulation);
-  run.metrics = compute_metrics(run.result);
   return run;
 }
 
@@ -30,7 +29,7 @@ void resolve_auto_scaling(Config& config) {
     if (!run.result.complete)
       throw std::runtime_error("level 1 of " + c.name + ": the PD run failed: " +
                                run.result.status);
-    c.scaling = level1_scaling(c.kp, c.kd, run.metrics.e_max);
+    c.scaling = level1_scaling(c.kp, c.kd, run.result.metrics.e_max);
     c.scaling_auto = false;
   }
 }

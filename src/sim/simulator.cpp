@@ -49,7 +49,8 @@ SimulationResult simulate(const Manipulator& m, const Trajectory& trajectory,
                  initial.dq(2)};
 
   SimulationResult result;
-  result.samples.reserve(size_t(T / settings.output_dt) + 2);
+  if (settings.keep_samples) result.samples.reserve(size_t(T / settings.output_dt) + 2);
+  MetricsAccumulator metrics;
 
   // Records the output row at t; false if the state is no longer a closed, finite chain.
   auto record = [&](double t) {
@@ -72,10 +73,13 @@ SimulationResult simulate(const Manipulator& m, const Trajectory& trajectory,
       s.control.tau = f.held().tau;
       s.control.fuzzy = f.held().fuzzy;
     }
-    const Configuration cfg = configuration(m, s.q, s.p);
-    s.kinetic_energy = kinetic_energy(m, cfg, s.dq);
-    s.potential_energy = potential_energy(m, cfg);
-    result.samples.push_back(s);
+    metrics.add(s);
+    if (settings.keep_samples) {
+      const Configuration cfg = configuration(m, s.q, s.p);
+      s.kinetic_energy = kinetic_energy(m, cfg, s.dq);
+      s.potential_energy = potential_energy(m, cfg);
+      result.samples.push_back(s);
+    }
     return true;
   };
 
@@ -119,6 +123,7 @@ SimulationResult simulate(const Manipulator& m, const Trajectory& trajectory,
     result.status = format_failure(f.last_refusal(), "none");
   }
   result.rhs_evals = f.evaluations();
+  result.metrics = metrics.result();
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

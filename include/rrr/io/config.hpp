@@ -65,6 +65,8 @@ struct TuningConfig {
   double torque_bound = 0.0;    ///< when not torque_bound_pd [N m]
   int seed = 1;
   int threads = 0;
+  int stall_generations = 50;  ///< the GA stops when its best has not improved for this many
+  std::string polish = "none";  ///< NLopt algorithms: none | cobyla | bobyqa local polish
 };
 
 struct Config {

@@ -7,14 +7,13 @@
 #include <vector>
 
 #include "rrr/io/config.hpp"
-#include "rrr/sim/metrics.hpp"
+#include "rrr/sim/simulator.hpp"
 
 namespace rrr {
 
 struct ControllerRun {
   std::string name;
   SimulationResult result;
-  RunMetrics metrics;
 };
 
 /// A result location the user must fix (exit 2).

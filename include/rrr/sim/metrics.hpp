@@ -1,7 +1,8 @@
-// The figures of a run (the paper's Table 4 and the tracking errors), from its samples.
+// The figures of a run (the paper's Table 4 and the tracking errors), gathered sample by
+// sample so that a run need not keep its samples (as in tuning).
 #pragma once
 
-#include "rrr/sim/simulator.hpp"
+#include "rrr/sim/sample.hpp"
 
 namespace rrr {
 
@@ -12,8 +13,17 @@ struct RunMetrics {
   Vec3 max_abs_tau = Vec3::Zero();  ///< per motor max |tau_i| [N m]
   double max_abs_tau_all = 0.0;     ///< over all motors [N m]
   double e_max = 0.0;               ///< max over samples and actuators of |e_i| (level 1)
+  long samples = 0;
 };
 
-RunMetrics compute_metrics(const SimulationResult& r);
+class MetricsAccumulator {
+ public:
+  void add(const Sample& s);
+  RunMetrics result() const;
+
+ private:
+  RunMetrics m_;
+  double sum_sq_ = 0.0;
+};
 
 }  // namespace rrr

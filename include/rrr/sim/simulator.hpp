@@ -9,6 +9,7 @@
 #include "rrr/control/controllers.hpp"
 #include "rrr/control/trajectory.hpp"
 #include "rrr/model/manipulator.hpp"
+#include "rrr/sim/metrics.hpp"
 
 namespace rrr {
 
@@ -28,19 +29,12 @@ struct SimulationSettings {
   double initial_step = 1e-5;  ///< adaptive integrators' first step [s] (model.md section 5)
   double output_dt = 1e-3;   ///< sampling of the output [s]
   double control_dt = 0.0;   ///< 0 = continuous control; > 0 = zero-order hold period [s]
-};
-
-/// One output row.
-struct Sample {
-  double t = 0.0;
-  Pose p_d = Pose::Zero(), p = Pose::Zero();
-  Vec3 q_d = Vec3::Zero(), q = Vec3::Zero(), dq = Vec3::Zero();
-  ControlOutput control;  ///< tau as applied (the held sample under zero-order hold)
-  double kinetic_energy = 0.0, potential_energy = 0.0;
+  bool keep_samples = true;  ///< false: only the metrics (tuning), no rows, no energies
 };
 
 struct SimulationResult {
-  std::vector<Sample> samples;
+  std::vector<Sample> samples;  ///< empty unless keep_samples
+  RunMetrics metrics;           ///< over the output samples computed
   bool complete = false;
   std::string status;  ///< "ok", or what stopped the run, when and where
   long rhs_evals = 0;

@@ -1,0 +1,34 @@
+// `rrr-sim tune`: level 1 (a PD run and the scaling factors), then level 2 (the GA or an NLopt
+// optimiser over the four breakpoints), with the tuning files of interface.md: tuned.yaml,
+// history.csv (rewritten every generation), summary.csv and a checkpoint to resume from.
+#pragma once
+
+#include <atomic>
+#include <string>
+
+#include "rrr/io/config.hpp"
+
+namespace rrr {
+
+struct TuneOptions {
+  std::string dir = "results/tune";
+  bool resume = false;
+  bool progress = false;                ///< a progress line on stderr
+  const std::atomic<bool>* stop = nullptr;  ///< set by SIGINT/SIGTERM: end at a generation boundary
+};
+
+struct TuneOutcome {
+  bool interrupted = false;
+  int generations = 0;
+  long evaluations = 0;   ///< candidates evaluated
+  long simulations = 0;   ///< simulations actually run (the rest came from the cache)
+  double wall_s = 0.0;
+  std::string table;      ///< the summary as a printable table
+};
+
+/// Runs both levels on config (its tuning section names the fuzzy_pd controller) and writes
+/// the files under options.dir. Throws ConfigError for a config unfit for tuning and
+/// std::runtime_error if level 1's PD run fails.
+TuneOutcome tune(const Config& config, const TuneOptions& options);
+
+}  // namespace rrr

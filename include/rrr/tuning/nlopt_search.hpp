@@ -1,0 +1,40 @@
+// NLopt's global optimisers on the same problem as the GA, with NLopt's own constraint
+// handling where it has one (ISRES, COBYLA) and a penalty elsewhere, and an optional local
+// polish (COBYLA or BOBYQA) after the global stage.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+
+#include "rrr/tuning/ga.hpp"
+
+namespace rrr {
+
+struct NloptOptions {
+  std::string algorithm = "isres";  ///< isres | esch | crs2 | direct-l | direct | mlsl
+  std::string polish = "none";      ///< none | cobyla | bobyqa
+  long budget = 10000;              ///< evaluations of the global stage
+  int population = 100;             ///< for the population-based algorithms; history row size
+  double penalty = 1000.0;          ///< weight of violations where NLopt has no constraints
+  uint64_t seed = 1;
+};
+
+struct NloptResult {
+  ga::Individual best;
+  long evaluations = 0;
+  std::string status;  ///< NLopt's result code in words
+};
+
+/// Minimises over problem with evaluator (one candidate at a time: NLopt is sequential).
+/// on_report receives one history row every `population` evaluations; stop ends the search
+/// at the next evaluation.
+NloptResult nlopt_search(const ga::Problem& problem, ga::Evaluator& evaluator,
+                         const NloptOptions& options,
+                         const std::function<void(const ga::Report&)>& on_report,
+                         const std::atomic<bool>* stop);
+
+/// True for the names nlopt_search accepts.
+bool is_nlopt_algorithm(const std::string& name);
+
+}  // namespace rrr

@@ -1,0 +1,42 @@
+#include "rrr/tuning/breakpoint_problem.hpp"
+
+#include <cmath>
+
+namespace rrr {
+
+ControlLaw fuzzy_pd_law(FuzzyScaling scaling, Breakpoints error, Breakpoints rate,
+                        Inference inference, Defuzzifier defuzzifier, double torque_limit) {
+  std::array<std::unique_ptr<ActuatorController>, 3> axes;
+  for (auto& a : axes)
+    a = std::make_unique<FuzzyPdController>(
+        scaling, make_fuzzy_pd_fis(error, rate, inference, defuzzifier));
+  return ControlLaw(std::move(axes), torque_limit, true);
+}
+
+ga::Problem BreakpointProblem::search_space(int bits) const {
+  const double delta = bits > 0 ? std::ldexp(1.0, -bits) : 1e-3;
+  ga::Problem p;
+  p.lower.assign(4, delta);
+  p.upper.assign(4, 1.0 - delta);
+  p.linear.push_back({{1.0, -1.0, 0.0, 0.0}, -delta});  // S1_error - S2_error <= -delta
+  p.linear.push_back({{0.0, 0.0, 1.0, -1.0}, -delta});  // S1_rate - S2_rate <= -delta
+  return p;
+}
+
+SimulationResult BreakpointProblem::simulate_candidate(const ga::Genes& x) const {
+  const ControlLaw law = fuzzy_pd_law(scaling, {x[0], x[1]}, {x[2], x[3]}, inference,
+                                      defuzzifier, torque_limit);
+  return simulate(manipulator, trajectory, law, simulation);
+}
+
+ga::Evaluation BreakpointProblem::evaluate(const ga::Genes& x) const {
+  SimulationSettings quiet = simulation;
+  quiet.keep_samples = false;
+  const ControlLaw law = fuzzy_pd_law(scaling, {x[0], x[1]}, {x[2], x[3]}, inference,
+                                      defuzzifier, torque_limit);
+  const SimulationResult r = simulate(manipulator, trajectory, law, quiet);
+  if (!r.complete) return {1.0, 1.0};
+  return {r.metrics.max_e_xy, std::max(0.0, r.metrics.max_abs_tau_all / torque_bound - 1.0)};
+}
+
+}  // namespace rrr

@@ -1,0 +1,197 @@
+#include "rrr/tuning/nlopt_search.hpp"
+
+#include <nlopt.hpp>
+
+#include <limits>
+#include <map>
+#include <stdexcept>
+
+namespace rrr {
+
+namespace {
+
+const std::map<std::string, nlopt::algorithm>& algorithms() {
+  static const std::map<std::string, nlopt::algorithm> a = {
+      {"isres", nlopt::GN_ISRES},      {"esch", nlopt::GN_ESCH},
+      {"crs2", nlopt::GN_CRS2_LM},     {"direct-l", nlopt::GN_DIRECT_L},
+      {"direct", nlopt::GN_DIRECT},    {"mlsl", nlopt::G_MLSL_LDS}};
+  return a;
+}
+
+/// The search's bookkeeping, shared by NLopt's callbacks.
+struct Search {
+  Search(const ga::Problem& p, ga::Evaluator& e, const NloptOptions& o,
+         const std::function<void(const ga::Report&)>& r, const std::atomic<bool>* s)
+      : problem(p), evaluator(e), options(o), on_report(r), stop(s) {}
+  const ga::Problem& problem;
+  ga::Evaluator& evaluator;
+  const NloptOptions& options;
+  const std::function<void(const ga::Report&)>& on_report;
+  const std::atomic<bool>* stop;
+  nlopt::opt* active = nullptr;
+  long evaluations = 0;
+  ga::Individual best;
+  bool have_best = false;
+  // The current history row's batch.
+  double batch_sum = 0.0;
+  int batch_feasible = 0, batch_size = 0;
+
+  /// Linear-constraint violation (the ordering of the breakpoints): candidates outside it
+  /// are not simulated.
+  double linear_violation(const ga::Genes& x) const {
+    double v = 0.0;
+    for (const auto& c : problem.linear) {
+      double ax = 0.0;
+      for (size_t i = 0; i < x.size(); ++i) ax += c.a[i] * x[i];
+      v = std::max(v, ax - c.b);
+    }
+    return v;
+  }
+
+  ga::Evaluation evaluate(const ga::Genes& x) {
+    const double lin = linear_violation(x);
+    ga::Evaluation e = lin > 0.0 ? ga::Evaluation{1.0, 1.0 + lin} : evaluator.evaluate({x})[0];
+    ++evaluations;
+    const double score = e.objective + options.penalty * e.violation;
+    if (e.violation <= 0.0 &&
+        (!have_best || best.e.violation > 0.0 || e.objective < best.e.objective)) {
+      best = {x, e};
+      have_best = true;
+    } else if (!have_best || (best.e.violation > 0.0 &&
+                              score < best.e.objective + options.penalty * best.e.violation)) {
+      best = {x, e};
+      have_best = true;
+    }
+    batch_sum += score;
+    batch_feasible += e.violation <= 0.0;
+    if (++batch_size == options.population) flush();
+    if (stop && *stop && active) active->force_stop();
+    return e;
+  }
+
+  void flush() {
+    if (batch_size == 0) return;
+    ga::Report r;
+    r.generation = int((evaluations + options.population - 1) / options.population);
+    r.evaluations = evaluations;
+    r.best_fitness = best.e.objective + (best.e.violation > 0.0 ? options.penalty * best.e.violation : 0.0);
+    r.mean_fitness = batch_sum / batch_size;
+    r.best = best.x;
+    r.feasible_fraction = double(batch_feasible) / batch_size;
+    on_report(r);
+    batch_sum = 0.0;
+    batch_feasible = batch_size = 0;
+  }
+};
+
+/// Objective with every violation as a penalty (algorithms without constraints).
+double penalised(const std::vector<double>& x, std::vector<double>&, void* data) {
+  auto& s = *static_cast<Search*>(data);
+  const ga::Evaluation e = s.evaluate(x);
+  return e.objective + s.options.penalty * e.violation;
+}
+
+/// Objective alone, with the constraints given to NLopt separately.
+double objective(const std::vector<double>& x, std::vector<double>&, void* data) {
+  return static_cast<Search*>(data)->evaluate(x).objective;
+}
+
+/// The torque constraint, <= 0 when met. Reuses the evaluator's cache: no second simulation.
+double torque_constraint(const std::vector<double>& x, std::vector<double>&, void* data) {
+  auto& s = *static_cast<Search*>(data);
+  if (s.linear_violation(x) > 0.0) return 1.0;
+  return s.evaluator.evaluate({x})[0].violation;
+}
+
+struct LinearData {
+  const ga::LinearConstraint* c;
+};
+double linear_constraint(const std::vector<double>& x, std::vector<double>&, void* data) {
+  const auto* c = static_cast<LinearData*>(data)->c;
+  double ax = 0.0;
+  for (size_t i = 0; i < x.size(); ++i) ax += c->a[i] * x[i];
+  return ax - c->b;
+}
+
+const char* describe(nlopt::result r) {
+  switch (r) {
+    case nlopt::SUCCESS: return "success";
+    case nlopt::STOPVAL_REACHED: return "stopval reached";
+    case nlopt::FTOL_REACHED: return "ftol reached";
+    case nlopt::XTOL_REACHED: return "xtol reached";
+    case nlopt::MAXEVAL_REACHED: return "evaluation budget reached";
+    case nlopt::MAXTIME_REACHED: return "time budget reached";
+    case nlopt::FORCED_STOP: return "stopped";
+    default: return "failed";
+  }
+}
+
+/// Runs one NLopt algorithm from x (updated to its result); constrained = ISRES or COBYLA.
+nlopt::result run(Search& s, nlopt::algorithm a, std::vector<double>& x, long budget,
+                  std::vector<LinearData>& linear) {
+  const size_t n = s.problem.dimension();
+  nlopt::opt opt(a, unsigned(n));
+  opt.set_lower_bounds(s.problem.lower);
+  opt.set_upper_bounds(s.problem.upper);
+  opt.set_maxeval(int(budget));
+  const bool constrained = a == nlopt::GN_ISRES || a == nlopt::LN_COBYLA;
+  if (constrained) {
+    opt.set_min_objective(objective, &s);
+    for (auto& l : linear) opt.add_inequality_constraint(linear_constraint, &l, 0.0);
+    opt.add_inequality_constraint(torque_constraint, &s, 0.0);
+  } else {
+    opt.set_min_objective(penalised, &s);
+  }
+  if (a == nlopt::GN_ISRES || a == nlopt::GN_ESCH || a == nlopt::GN_CRS2_LM)
+    opt.set_population(unsigned(s.options.population));
+  if (a == nlopt::G_MLSL_LDS) {
+    nlopt::opt local(nlopt::LN_BOBYQA, unsigned(n));
+    local.set_xtol_rel(1e-4);
+    local.set_maxeval(200);
+    opt.set_local_optimizer(local);
+  }
+  if (a == nlopt::LN_COBYLA || a == nlopt::LN_BOBYQA) opt.set_xtol_rel(1e-6);
+  s.active = &opt;
+  double f = 0.0;
+  nlopt::result r;
+  try {
+    r = opt.optimize(x, f);
+  } catch (const nlopt::forced_stop&) {
+    r = nlopt::FORCED_STOP;
+  } catch (const nlopt::roundoff_limited&) {
+    r = nlopt::SUCCESS;  // converged as far as rounding allows
+  }
+  s.active = nullptr;
+  return r;
+}
+
+}  // namespace
+
+bool is_nlopt_algorithm(const std::string& name) { return algorithms().count(name) > 0; }
+
+NloptResult nlopt_search(const ga::Problem& problem, ga::Evaluator& evaluator,
+                         const NloptOptions& options,
+                         const std::function<void(const ga::Report&)>& on_report,
+                         const std::atomic<bool>* stop) {
+  const auto it = algorithms().find(options.algorithm);
+  if (it == algorithms().end()) throw std::invalid_argument("unknown NLopt algorithm " + options.algorithm);
+  nlopt::srand(options.seed);
+  Search s(problem, evaluator, options, on_report, stop);
+  std::vector<LinearData> linear;
+  for (const auto& c : problem.linear) linear.push_back({&c});
+  // Start at the centre of the feasible box: S1 = 1/3, S2 = 2/3 (the uniform partition) for
+  // the breakpoint problem's unit interval.
+  std::vector<double> x(problem.dimension());
+  for (size_t i = 0; i < x.size(); ++i)
+    x[i] = problem.lower[i] + (problem.upper[i] - problem.lower[i]) * (i % 2 == 0 ? 1.0 / 3.0 : 2.0 / 3.0);
+  nlopt::result r = run(s, it->second, x, options.budget, linear);
+  if (options.polish != "none" && !(stop && *stop) && s.have_best) {
+    std::vector<double> y = s.best.x;
+    const nlopt::algorithm local = options.polish == "cobyla" ? nlopt::LN_COBYLA : nlopt::LN_BOBYQA;
+    r = run(s, local, y, std::max(50L, options.budget / 10), linear);
+  }
+  s.flush();
+  return {s.best, s.evaluations, describe(r)};
+}
+
+}  // namespace rrr
