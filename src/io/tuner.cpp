@@ -151,6 +151,7 @@ TuneOutcome tune(const Config& config, const TuneOptions& opt) {
   // tuned.yaml: the config with the level-1 scaling and these breakpoints.
   auto write_tuned = [&](const ga::Genes& x) {
     Config tuned = config;
+    tuned.tuning.threads = 0;  // the thread count never changes a result: keep the default
     for (auto& k : tuned.controllers)
       if (k.name == fuzzy->name) {
         k.scaling_auto = false;

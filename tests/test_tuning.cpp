@@ -1,0 +1,146 @@
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "rrr/io/config.hpp"
+#include "rrr/io/csv.hpp"
+#include "rrr/io/tuner.hpp"
+#include "rrr/tuning/nlopt_search.hpp"
+#include "rrr/tuning/threaded_evaluator.hpp"
+#include "support.hpp"
+
+namespace fs = std::filesystem;
+using namespace rrr;
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+/// A short paper-like case: half the circle's time, a small population.
+Config short_case(int threads) {
+  return load_default_config({"trajectory.duration=0.6", "tuning.population=12",
+                              "tuning.generations=5", "tuning.threads=" + std::to_string(threads),
+                              "simulation.output_dt=2e-3"});
+}
+
+std::string dir(const std::string& name) {
+  const std::string d = std::string(TEST_TMP_DIR) + "/tune-" + name;
+  fs::remove_all(d);
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("Tuning is bit-identical for 1 and 2 threads", "[tuning]") {
+  TuneOptions one, two;
+  one.dir = dir("one");
+  two.dir = dir("two");
+  tune(short_case(1), one);
+  tune(short_case(2), two);
+  CHECK(slurp(one.dir + "/tuned.yaml") == slurp(two.dir + "/tuned.yaml"));
+  CHECK(slurp(one.dir + "/history.csv") == slurp(two.dir + "/history.csv"));
+  CHECK(rrr::read_csv(one.dir + "/history.csv").rows.size() == 6);  // generations 0..5
+}
+
+TEST_CASE("A tune interrupted and resumed equals an uninterrupted one", "[tuning]") {
+  TuneOptions whole, part;
+  whole.dir = dir("whole");
+  part.dir = dir("part");
+  tune(short_case(2), whole);
+
+  // Interrupt as soon as two generations are in the history (any boundary would do).
+  std::atomic<bool> stop{false};
+  part.stop = &stop;
+  std::thread watcher([&] {
+    for (int k = 0; k < 20000 && !stop; ++k) {
+      std::ifstream in(part.dir + "/history.csv");
+      int lines = 0;
+      for (std::string l; std::getline(in, l);) ++lines;
+      if (lines >= 3) stop = true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    stop = true;
+  });
+  const TuneOutcome cut = tune(short_case(2), part);
+  watcher.join();
+  REQUIRE(cut.interrupted);
+  REQUIRE(cut.generations < 5);
+  REQUIRE(fs::exists(part.dir + "/tuned.yaml"));
+  load_config_file(part.dir + "/tuned.yaml", {});  // a valid config of the best so far
+
+  TuneOptions resume = part;
+  resume.stop = nullptr;
+  resume.resume = true;
+  const TuneOutcome rest = tune(short_case(1), resume);  // the thread count may change
+  CHECK_FALSE(rest.interrupted);
+  CHECK(slurp(resume.dir + "/tuned.yaml") == slurp(whole.dir + "/tuned.yaml"));
+  CHECK(slurp(resume.dir + "/history.csv") == slurp(whole.dir + "/history.csv"));
+
+  // A checkpoint of another config is refused.
+  Config other = short_case(1);
+  other.controllers[0].kp = 11.0;
+  CHECK_THROWS_WITH(tune(other, resume), Catch::Contains("different config"));
+}
+
+TEST_CASE("The tuned fuzzy PD beats the uniform LLFLC within the PD's torque", "[tuning]") {
+  TuneOptions t;
+  t.dir = dir("beats");
+  tune(short_case(2), t);
+  // summary.csv: controller,max_e_xy,...,max_abs_tau (column 10),...,status
+  std::ifstream in(t.dir + "/summary.csv");
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  REQUIRE(rows.size() == 5);
+  REQUIRE(rows[0][1] == "max_e_xy");
+  REQUIRE(rows[0][9] == "max_abs_tau");
+  CHECK(rows[1][0] == "pd");
+  CHECK(rows[2][0] == "fuzzy_pd_uniform");
+  CHECK(rows[3][0] == "fuzzy_pd_paper");
+  CHECK(rows[4][0] == "fuzzy_pd_tuned");
+  auto num = [&](int r, int c) { return std::stod(rows[size_t(r)][size_t(c)]); };
+  CHECK(num(4, 1) <= num(2, 1));
+  CHECK(num(4, 9) <= num(1, 9) * (1.0 + 1e-12));
+  // tuned.yaml reproduces the tuned row when run.
+  const Config c = load_config_file(t.dir + "/tuned.yaml", {});
+  CHECK(c.controllers[1].scaling_auto == false);
+  CHECK(c.controllers[1].error.s1 > 0.0);
+}
+
+TEST_CASE("Each NLopt algorithm finds a known constrained optimum", "[tuning]") {
+  // Minimise (x0 - 0.3)^2 + (x1 - 0.6)^2 + (x2 - 0.2)^2 + (x3 - 0.9)^2 on [0.01, 0.99]^4 with
+  // x0 <= x1 - 0.01, x2 <= x3 - 0.01 and the "torque" constraint x1 + x3 <= 1.3: the optimum
+  // moves x1, x3 down by 0.1 each to (0.3, 0.5, 0.2, 0.8), f = 0.02.
+  ga::Problem p;
+  p.lower.assign(4, 0.01);
+  p.upper.assign(4, 0.99);
+  p.linear.push_back({{1, -1, 0, 0}, -0.01});
+  p.linear.push_back({{0, 0, 1, -1}, -0.01});
+  ThreadedEvaluator ev(
+      [](const ga::Genes& x) {
+        const double f = std::pow(x[0] - 0.3, 2) + std::pow(x[1] - 0.6, 2) +
+                         std::pow(x[2] - 0.2, 2) + std::pow(x[3] - 0.9, 2);
+        return ga::Evaluation{f, std::max(0.0, x[1] + x[3] - 1.3)};
+      },
+      1);
+  for (const char* algorithm : {"isres", "esch", "crs2", "direct-l", "direct", "mlsl"}) {
+    NloptOptions o;
+    o.algorithm = algorithm;
+    o.polish = "cobyla";
+    o.budget = 4000;
+    o.population = 40;
+    int rows = 0;
+    const NloptResult r = nlopt_search(p, ev, o, [&](const ga::Report&) { ++rows; }, nullptr);
+    INFO(algorithm << ": " << r.status << ", f = " << r.best.e.objective);
+    CHECK(r.best.e.violation <= 1e-9);
+    CHECK(r.best.e.objective == Approx(0.02).margin(1e-4));
+    CHECK(rows >= 1);
+  }
+}
