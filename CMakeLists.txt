@@ -56,7 +56,7 @@ add_library(rrr_io src/io/config.cpp src/io/config_writer.cpp src/io/factory.cpp
 target_link_libraries(rrr_io PUBLIC rrr_tuning yaml-cpp)
 target_compile_definitions(rrr_io PUBLIC RRR_VERSION="${PROJECT_VERSION}")
 
-add_executable(rrr-sim src/cli/main.cpp src/cli/cmd_run.cpp src/cli/cmd_tune.cpp src/cli/cmd_kinematics.cpp
+add_executable(rrr-sim src/cli/main.cpp src/cli/cmd_run.cpp src/cli/cmd_tune.cpp src/cli/interrupt.cpp src/cli/cmd_kinematics.cpp
                        src/cli/cmd_fis.cpp src/cli/cmd_config.cpp)
 target_link_libraries(rrr-sim PRIVATE rrr_io CLI11::CLI11)
 

@@ -101,10 +101,10 @@ void simulate_case(benchmark::State& s, const std::string& type, IntegratorKind 
   s.counters["rhs_evals"] = double(evals);
 }
 
-void BM_OpenLoop(benchmark::State& s) {
+void BM_OpenLoop(benchmark::State& s, IntegratorKind kind) {
   // The 2 s open-loop run of the physics core: sine torques from rest at the start pose.
   Config c = paper();
-  c.simulation.integrator = IntegratorKind(s.range(0));
+  c.simulation.integrator = kind;
   ControllerConfig ol;
   ol.type = "open_loop";
   ol.torque.amplitude = Vec3(0.05, 0.04, 0.06);
@@ -120,15 +120,19 @@ void BM_OpenLoop(benchmark::State& s) {
   }
   s.counters["rhs_evals"] = double(evals);
 }
-BENCHMARK(BM_OpenLoop)->ArgName("integrator")->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
-
-void BM_PaperPd(benchmark::State& s) { simulate_case(s, "pd", IntegratorKind(s.range(0))); }
-BENCHMARK(BM_PaperPd)->ArgName("integrator")->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
-
-void BM_PaperFuzzyPd(benchmark::State& s) {
-  simulate_case(s, "fuzzy_pd", IntegratorKind(s.range(0)));
+void BM_PaperPd(benchmark::State& s, IntegratorKind kind) { simulate_case(s, "pd", kind); }
+void BM_PaperFuzzyPd(benchmark::State& s, IntegratorKind kind) {
+  simulate_case(s, "fuzzy_pd", kind);
 }
-BENCHMARK(BM_PaperFuzzyPd)->ArgName("integrator")->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+
+#define RRR_PER_INTEGRATOR(f)                                                               \
+  BENCHMARK_CAPTURE(f, rkf45, IntegratorKind::Rkf45)->Unit(benchmark::kMillisecond);           \
+  BENCHMARK_CAPTURE(f, cvode_adams, IntegratorKind::CvodeAdams)->Unit(benchmark::kMillisecond); \
+  BENCHMARK_CAPTURE(f, cvode_bdf, IntegratorKind::CvodeBdf)->Unit(benchmark::kMillisecond);     \
+  BENCHMARK_CAPTURE(f, rk4, IntegratorKind::Rk4)->Unit(benchmark::kMillisecond)
+RRR_PER_INTEGRATOR(BM_OpenLoop);
+RRR_PER_INTEGRATOR(BM_PaperPd);
+RRR_PER_INTEGRATOR(BM_PaperFuzzyPd);
 
 }  // namespace
 

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "rrr/io/runner.hpp"
 
 namespace rrr::cli {
@@ -44,6 +45,7 @@ void setup_run(CLI::App& app, Action& action) {
                            ": controllers: the config lists no controller to run"});
       const std::string dir = opt->dir.empty() ? config.output_dir : opt->dir;
       prepare_output_dir(dir);
+      config.simulation.stop = &interrupt_flag();
       const std::vector<ControllerRun> runs = run_all(config);
       write_run_files(dir, config, runs);
       print_table(runs);

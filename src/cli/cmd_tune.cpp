@@ -1,18 +1,15 @@
 #include <unistd.h>
 
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "rrr/io/tuner.hpp"
 
 namespace rrr::cli {
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-extern "C" void request_stop(int) { g_stop = true; }
 
 struct TuneCliOptions {
   std::string config, dir;
@@ -56,12 +53,8 @@ void setup_tune(CLI::App& app, Action& action) {
       t.dir = opt->dir.empty() ? "results/tune" : opt->dir;
       t.resume = opt->resume;
       t.progress = !opt->quiet && ::isatty(STDERR_FILENO);
-      t.stop = &g_stop;
-      std::signal(SIGINT, request_stop);
-      std::signal(SIGTERM, request_stop);
+      t.stop = &interrupt_flag();
       const TuneOutcome out = tune(config, t);
-      std::signal(SIGINT, SIG_DFL);
-      std::signal(SIGTERM, SIG_DFL);
       std::cout << out.table << std::flush;
       if (!opt->quiet)
         std::fprintf(stderr, "%d generations, %ld evaluations (%ld simulated), %.1f s; wrote %s\n",

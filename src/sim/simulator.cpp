@@ -96,6 +96,13 @@ SimulationResult simulate(const Manipulator& m, const Trajectory& trajectory,
   double next_output = next_multiple(settings.output_dt, 0.0);
   double next_control = hold ? next_multiple(settings.control_dt, 0.0) : T;
   while (ok && t < T - eps) {
+    if (settings.stop && *settings.stop) {
+      char buf[80];
+      std::snprintf(buf, sizeof buf, "interrupted at t=%.6g s", t);
+      result.status = buf;
+      ok = false;
+      break;
+    }
     const double t_next = std::min(next_output, next_control);
     const int flag = integrator->advance(t_next, next_control, y);
     if (flag < 0) {

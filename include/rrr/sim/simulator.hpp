@@ -3,6 +3,7 @@
 // M ddq = tau - C dq - G - b_m dq (model.md sections 3 and 5).
 #pragma once
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,8 @@ struct SimulationSettings {
   double output_dt = 1e-3;   ///< sampling of the output [s]
   double control_dt = 0.0;   ///< 0 = continuous control; > 0 = zero-order hold period [s]
   bool keep_samples = true;  ///< false: only the metrics (tuning), no rows, no energies
+  /// When set (by SIGINT/SIGTERM), the run stops at the next output sample, incomplete.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct SimulationResult {

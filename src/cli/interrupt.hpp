@@ -1,0 +1,12 @@
+// SIGINT and SIGTERM as a request to stop cleanly: long commands poll the flag at a safe point
+// (an output sample, a generation boundary), keep what they computed and exit 1.
+#pragma once
+
+#include <atomic>
+
+namespace rrr::cli {
+
+/// Installs the handlers (once) and returns the flag they set.
+const std::atomic<bool>& interrupt_flag();
+
+}  // namespace rrr::cli
