@@ -9,6 +9,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 option(RRR_WERROR "Treat warnings as errors" OFF)
 option(RRR_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(RRR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RRR_FUZZ "Build the libFuzzer targets (clang only; see scripts/fuzz.sh)" OFF)
 
 # All dependencies come from Debian's packages (scripts/setup.sh installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -22,6 +24,15 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 if(RRR_WERROR)
   add_compile_options(-Werror)
 endif()
+if(RRR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(RRR_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # The embedded default config is configs/paper.yaml itself, so the two can never differ.
 file(READ ${CMAKE_SOURCE_DIR}/configs/paper.yaml RRR_PAPER_YAML)
@@ -31,7 +42,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${CMAKE_SOURCE_DIR}/configs/paper.yaml)
 
 # One library per layer; dependencies flow one way: model -> control -> sim -> tuning -> io.
-add_library(rrr_model src/model/kinematics.cpp src/model/forward_kinematics.cpp
+add_library(rrr_model src/model/kinematics.cpp src/model/forward_kinematics.cpp src/model/workspace.cpp
                       src/model/dynamics.cpp)
 target_include_directories(rrr_model PUBLIC include)
 target_link_libraries(rrr_model PUBLIC Eigen3::Eigen)
@@ -56,7 +67,7 @@ add_library(rrr_io src/io/config.cpp src/io/config_writer.cpp src/io/factory.cpp
 target_link_libraries(rrr_io PUBLIC rrr_tuning yaml-cpp)
 target_compile_definitions(rrr_io PUBLIC RRR_VERSION="${PROJECT_VERSION}")
 
-add_executable(rrr-sim src/cli/main.cpp src/cli/cmd_run.cpp src/cli/cmd_tune.cpp src/cli/interrupt.cpp src/cli/cmd_kinematics.cpp
+add_executable(rrr-sim src/cli/main.cpp src/cli/cmd_run.cpp src/cli/cmd_tune.cpp src/cli/interrupt.cpp src/cli/cmd_workspace.cpp src/cli/cmd_kinematics.cpp
                        src/cli/cmd_fis.cpp src/cli/cmd_config.cpp)
 target_link_libraries(rrr-sim PRIVATE rrr_io CLI11::CLI11)
 
@@ -65,6 +76,14 @@ find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(rrr-bench bench/bench.cpp)
   target_link_libraries(rrr-bench PRIVATE rrr_io benchmark::benchmark)
+endif()
+
+if(RRR_FUZZ)
+  foreach(target config set csv)
+    add_executable(fuzz_${target} tests/fuzz/fuzz_${target}.cpp)
+    target_link_libraries(fuzz_${target} PRIVATE rrr_io)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()
 
 if(RRR_BUILD_TESTS)

@@ -1,6 +1,17 @@
 #!/usr/bin/env bash
-# Installs what the tests need, builds with warnings as errors, and runs the whole suite.
+# Installs what the tests need, builds with warnings as errors and runs the whole suite; then
+# builds again with AddressSanitizer and UndefinedBehaviorSanitizer and runs it once more.
+#   scripts/test.sh              both
+#   scripts/test.sh --fast       the plain build only
 set -euo pipefail
 cd "$(dirname "$0")/.."
 RRR_CMAKE_ARGS="-DRRR_WERROR=ON" ./scripts/setup.sh --test
 ctest --test-dir build --output-on-failure -j "$(nproc)"
+[[ "${1:-}" == "--fast" ]] && exit 0
+
+echo "test: the same suite under AddressSanitizer and UndefinedBehaviorSanitizer" >&2
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRRR_SANITIZE=ON -DRRR_WERROR=ON \
+  >/dev/null
+cmake --build build-asan -j "$(nproc)"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-asan --output-on-failure -j "$(nproc)"

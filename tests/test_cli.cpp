@@ -1,6 +1,7 @@
 // The rrr-sim executable as a user and a shell script see it: exit codes, messages, files, and
 // the exported FIS files read back by their own tools (Octave's toolkit, fuzzylite).
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -22,7 +23,10 @@ std::string slurp(const std::string& path) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-std::string tmp(const std::string& name) { return std::string(TEST_TMP_DIR) + "/cli-" + name; }
+/// A scratch path of this process (CTest runs test cases in parallel processes).
+std::string tmp(const std::string& name) {
+  return std::string(TEST_TMP_DIR) + "/cli-" + std::to_string(::getpid()) + "-" + name;
+}
 
 /// Runs a shell command line, capturing its exit status and both streams.
 Outcome sh(const std::string& command) {

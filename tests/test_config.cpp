@@ -109,7 +109,7 @@ TEST_CASE("Every fault of a file is reported together", "[config]") {
   CHECK(errors[2].find("simulation.rtol") != std::string::npos);
 }
 
-TEST_CASE("--set overrides values by dotted path and is validated the same way", "[config]") {
+TEST_CASE("Overrides by dotted path (--set) are validated like the file", "[config]") {
   const Config c = load_default_config({"trajectory.duration=3", "controllers.0.kp=12",
                                         "simulation.integrator=cvode-bdf",
                                         "manipulator.gravity=[0, -9.81]"});

@@ -1,5 +1,6 @@
 #include "rrr/control/reference.hpp"
 #include "rrr/control/trajectory.hpp"
+#include "rrr/model/workspace.hpp"
 #include "support.hpp"
 
 using namespace rrr;
@@ -142,4 +143,29 @@ TEST_CASE("A trajectory leaving the workspace is refused with its time and pose"
   REQUIRE_FALSE(start.ok);
   REQUIRE(start.reason == "leg 1 out of reach");
   REQUIRE(start.t == 0.0);
+}
+
+TEST_CASE("The workspace map agrees with IK reachability at random points", "[kinematics]") {
+  const Manipulator m = paper_manipulator();
+  std::mt19937 rng(31);
+  const std::array<double, 4> box = workspace_box(m, 0.2);
+  std::uniform_real_distribution<double> x(box[0] - 0.1, box[1] + 0.1), y(box[2] - 0.1, box[3] + 0.1);
+  int reachable = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const double px = x(rng), py = y(rng);
+    const WorkspacePoint w = workspace_point(m, px, py, 0.2);
+    const InverseKinematics ik = inverse_kinematics(m, Pose(px, py, 0.2));
+    REQUIRE(w.reachable == ik.ok());
+    if (!ik.ok()) continue;
+    ++reachable;
+    const Configuration c = configuration(m, ik.q, Pose(px, py, 0.2));
+    REQUIRE(w.type1 == type1_measure(c));
+    REQUIRE(w.type2 == type2_measure(m, c));
+    // Every reachable centre lies inside the box.
+    REQUIRE((px >= box[0] && px <= box[1] && py >= box[2] && py <= box[3]));
+  }
+  REQUIRE(reachable > 100);
+  const auto grid = workspace_grid(m, 0.0, 11);
+  REQUIRE(grid.size() == 121);
+  REQUIRE(grid.front().x == Approx(workspace_box(m, 0.0)[0]));
 }

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   cli::Action action;
   cli::setup_run(app, action);
   cli::setup_tune(app, action);
+  cli::setup_workspace(app, action);
   cli::setup_ik(app, action);
   cli::setup_fk(app, action);
   cli::setup_fis(app, action);

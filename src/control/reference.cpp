@@ -21,6 +21,8 @@ TrajectoryCheck check_trajectory(const Manipulator& m, const Trajectory& traject
   TrajectoryCheck check;
   check.min_abs_type2 = std::numeric_limits<double>::infinity();
   const double T = trajectory.duration();
+  // At most 10^5 checks, however fine dt is.
+  dt = std::max(dt, T * 1e-5);
   const long n = std::max(1L, long(std::ceil(T / dt - 1e-9)));
   for (long k = 0; k <= n; ++k) {
     const double t = std::min(T, k * dt);

@@ -22,6 +22,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// Largest number of output (or control) samples and of rk4 steps a config may ask for.
+constexpr double kMaxOutputSamples = 1e7;
+constexpr double kMaxFixedSteps = 1e9;
+
 size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<size_t> d(b.size() + 1);
   for (size_t j = 0; j <= b.size(); ++j) d[j] = j;
@@ -346,6 +350,16 @@ void read_simulation(Reader& r, const YAML::Node& node, SimulationSettings& sim,
     r.fail(s.get("control_dt"), s.join("control_dt"),
            "is longer than the trajectory's duration (got " + format_number(sim.control_dt) +
                " > " + format_number(duration) + ")");
+  // Bounds on the work a run may ask for, so that no config can hang or exhaust memory.
+  auto too_many = [&](const char* key, double dt, double limit, const char* what) {
+    if (dt > 0.0 && duration / dt > limit)
+      r.fail(s.get(key), s.join(key),
+             std::string("gives more than ") + format_number(limit) + " " + what + " over " +
+                 format_number(duration) + " s (got " + format_number(dt) + ")");
+  };
+  too_many("output_dt", sim.output_dt, kMaxOutputSamples, "output samples");
+  too_many("control_dt", sim.control_dt, kMaxOutputSamples, "control samples");
+  if (sim.integrator == IntegratorKind::Rk4) too_many("step", sim.step, kMaxFixedSteps, "rk4 steps");
 }
 
 void read_breakpoints(Section& s, const std::string& key, Breakpoints& b) {

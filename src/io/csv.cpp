@@ -33,6 +33,10 @@ std::vector<std::string> split(const std::string& line) {
 CsvTable read_csv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open the file");
+  return parse_csv(in, path);
+}
+
+CsvTable parse_csv(std::istream& in, const std::string& path) {
   CsvTable t;
   std::string line;
   int lineno = 0;

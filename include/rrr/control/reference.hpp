@@ -24,6 +24,10 @@ JointReference joint_reference(const Manipulator& m, const PoseSample& pose);
 /// Jacobians lose accuracy near either).
 constexpr double kSingularityMargin = 1e-2;
 
+/// Below this either measure along a path earns a warning: the direct kinematics and the
+/// dynamics are still exact there, but torques and errors grow quickly.
+constexpr double kSingularityWarning = 0.1;
+
 struct TrajectoryCheck {
   bool ok = true;
   double t = 0.0;        ///< where it first fails

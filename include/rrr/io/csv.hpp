@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdio>
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@ struct CsvTable {
 /// Reads a numeric CSV file; throws std::runtime_error("FILE:LINE: ...") on a fault (missing
 /// file, ragged row, a value that is not a finite number).
 CsvTable read_csv(const std::string& path);
+/// The same from a stream; `name` stands for the file in messages.
+CsvTable parse_csv(std::istream& in, const std::string& name);
 
 /// Formats a double so that it reads back exactly, in the fewest digits.
 std::string format_number(double v);

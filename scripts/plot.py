@@ -1,0 +1,205 @@
+#!/usr/bin/python3
+"""Plots an rrr-sim result folder as PNG and SVG (matplotlib, Agg: no display needed).
+
+    scripts/plot.py RESULT_DIR [--rrr-sim build/rrr-sim] [--out DIR]
+
+From a `run` folder: fig5_paths (desired and actual platform paths and the Cartesian error,
+the paper's Figure 5), fig6_torques (each motor's torque, Figure 6), manipulator (the
+mechanism at a few instants), fis_surface (the fuzzy control surface, via `rrr-sim fis eval`)
+and workspace (reachability and singularity map with the paths, via `rrr-sim workspace`).
+From a `tune` folder: convergence (history.csv). Each controller keeps one colour throughout.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+COLOURS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"]
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else {}
+
+
+def save(fig, out, name):
+    for ext in ("png", "svg"):
+        fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=110)
+    plt.close(fig)
+    print(os.path.join(out, f"{name}.png"))
+
+
+def controllers(result):
+    """The run's controllers in config order, with their trajectories."""
+    summary = json.load(open(os.path.join(result, "summary.json")))
+    names = [c["controller"] for c in summary["controllers"]]
+    data = {n: read_csv(os.path.join(result, n, "trajectory.csv")) for n in names}
+    return summary["config"], names, data
+
+
+def fig5(out, names, data):
+    fig, (ax, ay) = plt.subplots(1, 2, figsize=(11, 4.6))
+    first = data[names[0]]
+    ax.plot(first["x_d"], first["y_d"], "k--", lw=1.2, label="desired")
+    for k, n in enumerate(names):
+        d, c = data[n], COLOURS[k % len(COLOURS)]
+        ax.plot(d["x"], d["y"], color=c, lw=1.4, label=n)
+        ay.plot(d["t"], [1e3 * e for e in d["e_xy"]], color=c, lw=1.4, label=n)
+    ax.set(xlabel="x [m]", ylabel="y [m]", title="Platform centre path", aspect="equal")
+    ay.set(xlabel="t [s]", ylabel="|P_d - P| [mm]", title="Cartesian tracking error")
+    for a in (ax, ay):
+        a.grid(alpha=0.3)
+        a.legend()
+    fig.tight_layout()
+    save(fig, out, "fig5_paths")
+
+
+def fig6(out, names, data):
+    fig, axes = plt.subplots(3, 1, figsize=(9, 7.5), sharex=True)
+    for i, a in enumerate(axes):
+        for k, n in enumerate(names):
+            d = data[n]
+            a.plot(d["t"], d[f"tau{i + 1}"], color=COLOURS[k % len(COLOURS)], lw=1.3, label=n)
+        a.set(ylabel=f"tau{i + 1} [N m]")
+        a.grid(alpha=0.3)
+    axes[0].set_title("Motor torques")
+    axes[0].legend()
+    axes[-1].set(xlabel="t [s]")
+    fig.tight_layout()
+    save(fig, out, "fig6_torques")
+
+
+def manipulator(out, config, names, data):
+    m = config["manipulator"]
+    b, l1, l3 = m["base_side"], m["l1"], m["l3"]
+    base = [(0.0, 0.0), (b, 0.0), (b / 2, b * math.sqrt(3) / 2)]
+    offsets = [math.pi / 6, 5 * math.pi / 6, -math.pi / 2]
+    d = data[names[-1]]
+    fig, ax = plt.subplots(figsize=(6.5, 6))
+    ax.fill([p[0] for p in base], [p[1] for p in base], color="0.92", zorder=0)
+    ax.plot(d["x_d"], d["y_d"], "k--", lw=1, label="desired path")
+    count = len(d["t"])
+    for s, k in enumerate(sorted({0, count // 4, count // 2, 3 * count // 4, count - 1})):
+        x, y, phi = d["x"][k], d["y"][k], d["phi"][k]
+        C = [(x - l3 * math.cos(phi + o), y - l3 * math.sin(phi + o)) for o in offsets]
+        alpha = 0.35 + 0.65 * s / 4
+        for i in range(3):
+            q = d[f"q{i + 1}"][k]
+            E = (base[i][0] + l1 * math.cos(q), base[i][1] + l1 * math.sin(q))
+            ax.plot([base[i][0], E[0], C[i][0]], [base[i][1], E[1], C[i][1]], "-o",
+                    color=COLOURS[1], alpha=alpha, ms=3, lw=1.5)
+        ax.fill([c[0] for c in C], [c[1] for c in C], color=COLOURS[0], alpha=0.3 * alpha)
+        ax.annotate(f"t={d['t'][k]:.2f} s", (x, y), fontsize=7, ha="center")
+    ax.plot(*zip(*base), "ks", ms=8, label="motors")
+    ax.set(xlabel="x [m]", ylabel="y [m]", aspect="equal",
+           title=f"The manipulator ({names[-1]}) at five instants")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="upper right", fontsize=8)
+    fig.tight_layout()
+    save(fig, out, "manipulator")
+
+
+def fis_surface(out, rrr_sim, result, names, config):
+    fuzzy = [c["name"] for c in config["controllers"] if c["type"] == "fuzzy_pd"]
+    if not fuzzy:
+        return
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "surface.csv")
+        subprocess.run([rrr_sim, "fis", "eval", os.path.join(result, "config.yaml"),
+                        "--controller", fuzzy[0], "--grid", "41", "-o", path], check=True)
+        s = read_csv(path)
+    n = int(round(math.sqrt(len(s["u_hat"]))))
+    grid = lambda key: [[s[key][i * n + j] for i in range(n)] for j in range(n)]  # noqa: E731
+    fig = plt.figure(figsize=(7, 5.5))
+    ax = fig.add_subplot(projection="3d")
+    import numpy as np
+
+    ax.plot_surface(np.array(grid("e_hat")), np.array(grid("de_hat")), np.array(grid("u_hat")),
+                    cmap="viridis", linewidth=0)
+    ax.set(xlabel="e_hat", ylabel="de_hat", zlabel="u_hat", title=f"{fuzzy[0]}: control surface")
+    fig.tight_layout()
+    save(fig, out, "fis_surface")
+
+
+def workspace(out, rrr_sim, result, names, data):
+    import numpy as np
+
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "workspace.csv")
+        subprocess.run([rrr_sim, "workspace", os.path.join(result, "config.yaml"), "--grid", "121",
+                        "-o", path], check=True)
+        w = read_csv(path)
+    n = int(round(math.sqrt(len(w["x"]))))
+    X = np.array(w["x"]).reshape(n, n)
+    Y = np.array(w["y"]).reshape(n, n)
+    reach = np.array(w["reachable"]).reshape(n, n) > 0
+    t1 = np.where(reach, np.array(w["type1"]).reshape(n, n), np.nan)
+    t2 = np.where(reach, np.abs(np.array(w["type2"]).reshape(n, n)), np.nan)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.8))
+    for a, v, title in ((axes[0], t1, "type I: min |sin(beta_i - theta_i)|"),
+                        (axes[1], t2, "type II: |det J_x| / l3")):
+        im = a.pcolormesh(X, Y, v, shading="auto", cmap="magma")
+        fig.colorbar(im, ax=a)
+        a.plot(data[names[0]]["x_d"], data[names[0]]["y_d"], "w--", lw=1.0, label="desired")
+        for k, name in enumerate(names):
+            a.plot(data[name]["x"], data[name]["y"], color=COLOURS[k % len(COLOURS)], lw=1.2,
+                   label=name)
+        a.set(xlabel="x [m]", ylabel="y [m]", title=title, aspect="equal")
+        a.legend(fontsize=8)
+    fig.suptitle("Workspace at phi = 0 (white: out of reach)")
+    fig.tight_layout()
+    save(fig, out, "workspace")
+
+
+def convergence(out, result):
+    h = read_csv(os.path.join(result, "history.csv"))
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    ax.semilogy(h["generation"], [1e3 * v for v in h["best_fitness"]], color=COLOURS[0],
+                lw=1.6, label="best")
+    ax.semilogy(h["generation"], [1e3 * v for v in h["mean_fitness"]], color=COLOURS[1],
+                lw=1.2, label="population mean (penalised)")
+    ax.set(xlabel="generation", ylabel="max Cartesian error [mm]", title="GA convergence")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend()
+    fig.tight_layout()
+    save(fig, out, "convergence")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("result", help="a folder written by rrr-sim run or rrr-sim tune")
+    here = os.path.dirname(os.path.abspath(__file__))
+    p.add_argument("--rrr-sim", default=os.path.join(here, "..", "build", "rrr-sim"))
+    p.add_argument("--out", help="where to write the figures (default: RESULT/plots)")
+    a = p.parse_args()
+    out = a.out or os.path.join(a.result, "plots")
+    os.makedirs(out, exist_ok=True)
+    did = False
+    if os.path.exists(os.path.join(a.result, "summary.json")):
+        config, names, data = controllers(a.result)
+        fig5(out, names, data)
+        fig6(out, names, data)
+        manipulator(out, config, names, data)
+        fis_surface(out, a.rrr_sim, a.result, names, config)
+        workspace(out, a.rrr_sim, a.result, names, data)
+        did = True
+    if os.path.exists(os.path.join(a.result, "history.csv")):
+        convergence(out, a.result)
+        did = True
+    if not did:
+        sys.exit(f"error: {a.result}: neither a run folder (summary.json) nor a tune folder "
+                 "(history.csv)")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# A batch sweep, as a worked example of rrr-sim in shell scripts: the gains kp and kd of one
+# controller over a grid, the cases run in parallel (xargs -P), every case's summary.csv
+# gathered into one table DIR/sweep.csv with the columns kp,kd,case,<summary.csv's columns>.
+#
+#   scripts/sweep.sh [-c CONFIG] [-o DIR] [-j JOBS] [-n CONTROLLER_INDEX] "KP..." "KD..." [-- RUN_ARGS...]
+#   scripts/sweep.sh -o results/sweep "5 10 20" "0.5 1 2"
+#
+# Each case is `rrr-sim run CONFIG -o DIR/kp_<kp>_kd_<kd> --set controllers.N.kp=.. ...`, so
+# its folder holds the usual run files. Exit status: 0 if every case ran to completion, 1 if
+# some stopped early (their rows are in the table with their status), 2 on bad usage.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+rrr_sim=${RRR_SIM:-$here/../build/rrr-sim}
+config="" dir=results/sweep jobs=$(nproc) index=0
+while getopts "c:o:j:n:" opt; do
+  case $opt in
+    c) config=$OPTARG ;; o) dir=$OPTARG ;; j) jobs=$OPTARG ;; n) index=$OPTARG ;;
+    *) echo "usage: $0 [-c CONFIG] [-o DIR] [-j JOBS] [-n INDEX] \"KP...\" \"KD...\"" >&2; exit 2 ;;
+  esac
+done
+shift $((OPTIND - 1))
+[[ $# -ge 2 ]] || { echo "usage: $0 [-c CONFIG] [-o DIR] [-j JOBS] [-n INDEX] \"KP...\" \"KD...\"" >&2; exit 2; }
+kps=$1 kds=$2
+shift 2
+[[ "${1:-}" == "--" ]] && shift
+extra=("$@")
+mkdir -p "$dir"
+
+cases="$dir/cases.txt"
+: > "$cases"
+for kp in $kps; do
+  for kd in $kds; do echo "$kp $kd" >> "$cases"; done
+done
+
+export rrr_sim config dir index
+export RRR_EXTRA="${extra[*]:-}"
+# One case: its exit status is rrr-sim's (1 = stopped early, 2 = bad config).
+run_case() {
+  local kp=$1 kd=$2 out="$dir/kp_$1_kd_$2"
+  # shellcheck disable=SC2086
+  "$rrr_sim" run $config -q -o "$out" --set "controllers.$index.kp=$kp" \
+    --set "controllers.$index.kd=$kd" $RRR_EXTRA > "$out.log" 2>&1
+}
+export -f run_case
+status=0
+xargs -P "$jobs" -L 1 bash -c 'run_case "$0" "$1"' < "$cases" || status=$?
+
+table="$dir/sweep.csv.tmp"
+first=1
+while read -r kp kd; do
+  summary="$dir/kp_${kp}_kd_${kd}/summary.csv"
+  if [[ ! -f $summary ]]; then
+    echo "sweep: kp=$kp kd=$kd wrote no summary (see $dir/kp_${kp}_kd_${kd}.log)" >&2
+    continue
+  fi
+  if ((first)); then
+    echo "kp,kd,case,$(head -1 "$summary")" > "$table"
+    first=0
+  fi
+  tail -n +2 "$summary" | sed "s|^|$kp,$kd,kp_${kp}_kd_${kd},|" >> "$table"
+done < "$cases"
+[[ -f $table ]] && mv "$table" "$dir/sweep.csv"
+echo "sweep: $(($(wc -l < "$cases"))) cases, table $dir/sweep.csv" >&2
+case $status in
+  0) exit 0 ;;
+  123) exit 1 ;;  # some case exited non-zero
+  *) exit 2 ;;
+esac

@@ -1,0 +1,41 @@
+#include <cstdio>
+
+#include "commands.hpp"
+#include "rrr/io/csv.hpp"
+#include "rrr/io/results.hpp"
+#include "rrr/model/workspace.hpp"
+
+namespace rrr::cli {
+
+namespace {
+struct WorkspaceOptions {
+  std::string config, output;
+  double phi = 0.0;
+  int grid = 101;
+};
+}  // namespace
+
+void setup_workspace(CLI::App& app, Action& action) {
+  auto opt = std::make_shared<WorkspaceOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "workspace", "Reachability and both singularity measures over a grid of platform positions "
+                   "at orientation PHI: CSV x,y,reachable,type1,type2");
+  cmd->add_option("config", opt->config, "config file (default: embedded)");
+  cmd->add_option("--phi", opt->phi, "platform orientation [rad] (default 0)");
+  cmd->add_option("--grid", opt->grid, "grid points per axis (default 101)")
+      ->check(CLI::Range(2, 5000));
+  cmd->add_option("-o,--output", opt->output, "output CSV file")->required();
+  cmd->callback([opt, &action] {
+    action = [opt] {
+      const Config c = load(opt->config, {});
+      std::string s = "x,y,reachable,type1,type2\n";
+      for (const WorkspacePoint& w : workspace_grid(c.manipulator, opt->phi, opt->grid))
+        s += format_number(w.x) + "," + format_number(w.y) + "," + (w.reachable ? "1" : "0") +
+             "," + format_number(w.type1) + "," + format_number(w.type2) + "\n";
+      write_file_atomically(opt->output, s);
+      return 0;
+    };
+  });
+}
+
+}  // namespace rrr::cli

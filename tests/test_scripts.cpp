@@ -1,0 +1,78 @@
+// The scripts a user runs around rrr-sim: plots (headless) and the batch sweep.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "support.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+int sh(const std::string& command) {
+  const int raw = std::system((command + " </dev/null").c_str());
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+std::string tmp(const std::string& name) {
+  const std::string d = std::string(TEST_TMP_DIR) + "/scripts-" + std::to_string(::getpid()) + "-" + name;
+  fs::remove_all(d);
+  return d;
+}
+
+/// Width and height of a PNG from its IHDR chunk, or (0, 0) if it is not one.
+std::pair<unsigned, unsigned> png_size(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char h[24] = {};
+  in.read(reinterpret_cast<char*>(h), 24);
+  const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (!in || !std::equal(sig, sig + 8, h) || std::string(reinterpret_cast<char*>(h + 12), 4) != "IHDR")
+    return {0, 0};
+  auto be = [&](int o) { return unsigned(h[o]) << 24 | unsigned(h[o + 1]) << 16 | unsigned(h[o + 2]) << 8 | h[o + 3]; };
+  return {be(16), be(20)};
+}
+
+const std::string kBin = RRR_SIM_BINARY;
+const std::string kScripts = std::string(RRR_SOURCE_DIR) + "/scripts";
+
+}  // namespace
+
+TEST_CASE("plot.py draws every figure of a run and a tune as PNG and SVG", "[scripts]") {
+  if (sh("/usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null") != 0) {
+    WARN("python3-matplotlib not installed: plots not checked (scripts/setup.sh --test)");
+    return;
+  }
+  const std::string run = tmp("run"), tune = tmp("tune");
+  REQUIRE(sh(kBin + " run -q -o " + run + " --set trajectory.duration=0.5") == 0);
+  REQUIRE(sh(kBin + " tune -q -o " + tune + " --set trajectory.duration=0.4 --population 8 --generations 3") == 0);
+  REQUIRE(sh(kScripts + "/plot.py " + run + " --rrr-sim " + kBin + " > /dev/null") == 0);
+  REQUIRE(sh(kScripts + "/plot.py " + tune + " --rrr-sim " + kBin + " > /dev/null") == 0);
+  const std::vector<std::tuple<std::string, unsigned, unsigned>> figures = {
+      {run + "/plots/fig5_paths", 1210, 505},  {run + "/plots/fig6_torques", 990, 825},
+      {run + "/plots/manipulator", 715, 660},  {run + "/plots/fis_surface", 770, 605},
+      {run + "/plots/workspace", 1210, 528},   {tune + "/plots/convergence", 880, 495}};
+  for (const auto& [base, w, h] : figures) {
+    INFO(base);
+    CHECK(png_size(base + ".png") == std::make_pair(w, h));  // figsize x 110 dpi
+    CHECK(fs::file_size(base + ".svg") > 1000);
+  }
+  CHECK(sh(kScripts + "/plot.py " + tmp("nothing") + " 2>/dev/null") != 0);
+}
+
+TEST_CASE("sweep.sh runs a 2 x 2 grid in parallel and gathers one table", "[scripts]") {
+  const std::string dir = tmp("sweep");
+  REQUIRE(sh("RRR_SIM=" + kBin + " " + kScripts + "/sweep.sh -o " + dir +
+             " -j 2 '8 12' '0.5 1' -- --set trajectory.duration=0.3 2>/dev/null") == 0);
+  std::ifstream in(dir + "/sweep.csv");
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  REQUIRE(lines.size() == 1 + 4 * 2);  // header, 4 cases x 2 controllers
+  CHECK(lines[0].rfind("kp,kd,case,controller,max_e_xy,", 0) == 0);
+  CHECK(lines[1].rfind("8,0.5,kp_8_kd_0.5,pd,", 0) == 0);
+  CHECK(lines[8].rfind("12,1,kp_12_kd_1,fuzzy_pd,", 0) == 0);
+  // A bad value makes its case fail and the sweep say so with its exit status.
+  CHECK(sh("RRR_SIM=" + kBin + " " + kScripts + "/sweep.sh -o " + tmp("bad") +
+           " -- '-1 10' '1' 2>/dev/null") == 1);
+}
