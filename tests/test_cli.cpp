@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "config_faults.hpp"
 #include "rrr/io/csv.hpp"
 #include "support.hpp"
 
@@ -99,6 +100,43 @@ TEST_CASE("A bad config exits 2 with one line per fault and writes nothing", "[c
   CHECK(rrr_sim("--help").status == 0);
   CHECK(rrr_sim("run --help").out.find("--set") != std::string::npos);
   CHECK(rrr_sim("--version").out.find("rrr-sim ") == 0);
+}
+
+TEST_CASE("Every fault of the corpus exits 2, names its line and key, and writes nothing",
+          "[cli]") {
+  const std::string dir = tmp("corpus-out"), cfg = tmp("x.yaml");
+  int n = 0;
+  for (const rrr::test::ConfigFault& f : rrr::test::config_faults()) {
+    fs::remove_all(dir);
+    std::ofstream(cfg) << f.yaml;
+    const Outcome o = rrr_sim("run " + cfg + " -o " + dir);
+    const std::string where = cfg + std::string(f.where).substr(6);  // "x.yaml" -> the path
+    INFO(f.yaml << "\n--> " << o.err);
+    CHECK(o.status == 2);
+    CHECK(o.err.rfind("error: " + where + ": ", 0) == 0);
+    CHECK(first_line(o.err).find(f.says) != std::string::npos);
+    CHECK_FALSE(fs::exists(dir));
+    ++n;
+  }
+  CHECK(n >= 40);
+}
+
+TEST_CASE("A run interrupted by SIGINT keeps complete files, marked incomplete", "[cli]") {
+  const std::string dir = tmp("interrupted");
+  fs::remove_all(dir);
+  // 2000 s of simulated time takes seconds: the signal arrives mid-run.
+  const Outcome o = sh("timeout --preserve-status -s INT 0.4 " + std::string(RRR_SIM_BINARY) +
+                       " run -o " + dir +
+                       " --set trajectory.duration=2000 --set simulation.output_dt=0.1");
+  CHECK(o.status == 1);
+  const auto t = rrr::read_csv(dir + "/pd/trajectory.csv");  // complete rows, or it throws
+  CHECK(t.rows.size() > 1);
+  CHECK(t.rows.back()[0] < 2000.0);
+  const std::string summary = slurp(dir + "/summary.csv");
+  CHECK(summary.find("interrupted at t=") != std::string::npos);
+  CHECK(summary.find(",ok\n") == std::string::npos);
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+    CHECK(entry.path().string().find(".tmp-") == std::string::npos);
 }
 
 TEST_CASE("A run that fails exits 1, says when and where, and keeps its samples", "[cli]") {

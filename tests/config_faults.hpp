@@ -1,0 +1,86 @@
+// A corpus of broken configs, each with where the error must point and what it must say.
+// test_config.cpp checks the loader's messages; test_cli.cpp checks rrr-sim's exit status,
+// its stderr and that nothing was written.
+#pragma once
+
+#include <vector>
+
+namespace rrr::test {
+
+struct ConfigFault {
+  const char* yaml;
+  const char* where;  ///< expected prefix of the first message: "x.yaml:LINE:COL"
+  const char* says;   ///< expected part of it
+};
+
+inline const std::vector<ConfigFault>& config_faults() {
+  static const std::vector<ConfigFault> faults = {
+
+      {"manipulator:\n  l1: -0.4\n", "x.yaml:2:7", "manipulator.l1 must be > 0 (got -0.4)"},
+      {"manipulator:\n  lenght: 1\n", "x.yaml:2:3", "manipulator.lenght is not a known key"},
+      {"manipulator:\n  l_1: 1\n", "x.yaml:2:3", "(did you mean 'l1'?)"},
+      {"manipulator:\n  l2: abc\n", "x.yaml:2:7", "manipulator.l2 must be a number (got abc)"},
+      {"manipulator:\n  l3: .nan\n", "x.yaml:2:7", "manipulator.l3 must be finite"},
+      {"manipulator:\n  base_side: 0\n", "x.yaml:2:14", "manipulator.base_side must be > 0"},
+      {"manipulator:\n  working_modes: [1, 2, 1]\n", "x.yaml:2:22",
+       "manipulator.working_modes.1 must be 1 or -1"},
+      {"manipulator:\n  working_modes: [1, 1]\n", "x.yaml:2:18", "must be a list of 3 numbers"},
+      {"manipulator:\n  proximal: {mass: 0}\n", "x.yaml:2:20", "manipulator.proximal.mass must be > 0"},
+      {"manipulator:\n  distal: {inertia: -1}\n", "x.yaml:2:21", "manipulator.distal.inertia must be >= 0"},
+      {"manipulator:\n  platform: {mass: -2}\n", "x.yaml:2:20", "manipulator.platform.mass must be > 0"},
+      {"manipulator:\n  motor: {damping: -0.1}\n", "x.yaml:2:20", "manipulator.motor.damping must be >= 0"},
+      {"manipulator:\n  gravity: [0, inf]\n", "x.yaml:2:16", "manipulator.gravity.1 must be a number (got inf)"},
+      {"manipulator: 3\n", "x.yaml:1:14", "manipulator must be a mapping"},
+      {"trajectory:\n  type: spiral\n", "x.yaml:2:9", "trajectory.type must be one of circle | line | waypoints | csv"},
+      {"trajectory:\n  duration: 0\n", "x.yaml:2:13", "trajectory.duration must be > 0"},
+      {"trajectory:\n  radius: -0.1\n", "x.yaml:2:11", "trajectory.radius must be > 0"},
+      {"trajectory:\n  type: line\n  to: [0.5, 0.3, 0]\n", "x.yaml:2:3", "trajectory.from is required"},
+      {"trajectory:\n  type: line\n  from: [0.5, 0.3, 0]\n  to: [0.5, 0.3]\n", "x.yaml:4:7", "trajectory.to must be a list of 3 numbers"},
+      {"trajectory:\n  type: circle\n  from: [0.5, 0.3, 0]\n", "x.yaml:3:9", "trajectory.from does not apply to a circle trajectory"},
+      {"trajectory:\n  type: waypoints\n  points: []\n", "x.yaml:3:11", "must be a non-empty list"},
+      {"trajectory:\n  type: waypoints\n  points: [[0, 0.5, 0.3, 0], [0.5, 0.5, 0.3]]\n", "x.yaml:3:30", "must be [t, x, y, phi]"},
+      {"trajectory:\n  type: waypoints\n  points: [[0, 0.5, 0.3, 0], [1, 0.5, 0.3, 0], [0.5, 0.5, 0.3, 0]]\n", "x.yaml:3:11", "times must increase strictly"},
+      {"trajectory:\n  type: waypoints\n  points: [[0.2, 0.5, 0.3, 0]]\n", "x.yaml:3:11", "must start at t = 0"},
+      {"trajectory:\n  type: waypoints\n  duration: 1\n  points: [[0, 0.5, 0.3, 0], [2, 0.5, 0.3, 0]]\n", "x.yaml:4:11", "is after the duration"},
+      {"trajectory:\n  type: csv\n  file: /nonexistent/poses.csv\n", "x.yaml:3:9", "cannot be read"},
+      {"trajectory:\n  center: [1.5, 0.3]\n", "x.yaml:2:3", "trajectory at t=0 s, pose (1.6, 0.3, 0): leg 1 out of reach"},
+      {"simulation:\n  integrator: euler\n", "x.yaml:2:15", "simulation.integrator must be one of rkf45 | cvode-adams | cvode-bdf | rk4"},
+      {"simulation:\n  rtol: 0\n", "x.yaml:2:9", "simulation.rtol must be > 0"},
+      {"simulation:\n  control_dt: -1e-3\n", "x.yaml:2:15", "simulation.control_dt must be >= 0"},
+      {"simulation:\n  output_dt: 5\n", "x.yaml:2:14", "simulation.output_dt is longer than the trajectory's duration"},
+      {"simulation:\n  max_step: 0\n", "x.yaml:2:13", "simulation.max_step must be > 0"},
+      {"controllers: {name: pd}\n", "x.yaml:1:14", "controllers must be a list"},
+      {"controllers:\n  - name: pd\n", "x.yaml:2:5", "controllers.0.type is required"},
+      {"controllers:\n  - type: pd\n", "x.yaml:2:5", "controllers.0.name is required"},
+      {"controllers:\n  - {name: a, type: pid}\n", "x.yaml:2:21", "controllers.0.type must be one of pd | fuzzy_pd | open_loop"},
+      {"controllers:\n  - {name: a, type: pd}\n  - {name: a, type: pd}\n", "x.yaml:3:12", "controllers.1.name repeats the name 'a'"},
+      {"controllers:\n  - {name: a/b, type: pd}\n", "x.yaml:2:12", "controllers.0.name must be letters"},
+      {"controllers:\n  - {name: a, type: pd, breakpoints: {error: [0.1, 0.2]}}\n", "x.yaml:2:25", "controllers.0.breakpoints is not a known key"},
+      {"controllers:\n  - {name: a, type: fuzzy_pd, breakpoints: {error: [0.5, 0.2]}}\n", "x.yaml:2:52", "must satisfy 0 < S1 < S2 < 1 (got [0.5, 0.2])"},
+      {"controllers:\n  - {name: a, type: fuzzy_pd, breakpoints: {rate: [0.2, 1.0]}}\n", "x.yaml:2:51", "controllers.0.breakpoints.rate must satisfy"},
+      {"controllers:\n  - {name: a, type: fuzzy_pd, scaling: {se: 0}}\n", "x.yaml:2:45", "controllers.0.scaling.se must be > 0"},
+      {"controllers:\n  - {name: a, type: fuzzy_pd, scaling: manual}\n", "x.yaml:2:40", "must be 'auto' or {se, sce, su}"},
+      {"controllers:\n  - {name: a, type: fuzzy_pd, inference: {method: max-min}}\n", "x.yaml:2:51", "must be one of min-max | product-sum"},
+      {"controllers:\n  - {name: a, type: fuzzy_pd, inference: {samples: 1}}\n", "x.yaml:2:52", "must be 0 (exact) or >= 2"},
+      {"controllers:\n  - {name: a, type: fuzzy_pd, inference: {samples: 2.5}}\n", "x.yaml:2:52", "must be an integer"},
+      {"controllers:\n  - {name: a, type: open_loop}\n", "x.yaml:2:5", "controllers.0.torque is required"},
+      {"controllers:\n  - {name: a, type: open_loop, torque: {type: sine, amplitude: [1, 1]}}\n", "x.yaml:2:64", "must be a list of 3 numbers"},
+      {"controllers:\n  - {name: a, type: open_loop, torque: {type: csv, file: /nonexistent.csv}}\n", "x.yaml:2:58", "cannot be read"},
+      {"controllers:\n  - {name: a, type: pd, torque_limit: -1}\n", "x.yaml:2:39", "must be >= 0"},
+      {"tuning:\n  population: 1\n", "x.yaml:2:15", "tuning.population must be >= 2"},
+      {"tuning:\n  algorithm: simplex\n", "x.yaml:2:14", "tuning.algorithm must be one of"},
+      {"tuning:\n  torque_bound: -1\n", "x.yaml:2:17", "tuning.torque_bound must be > 0"},
+      {"tuning:\n  elite: 100\n", "x.yaml:2:10", "tuning.elite must be smaller than the population"},
+      {"output:\n  folder: x\n", "x.yaml:2:3", "output.folder is not a known key"},
+      {"manipulator:\n  l1: [0.4\n", "x.yaml:3:1", "not valid YAML"},
+      {"simulation:\n  output_dt: 1e-9\n", "x.yaml:2:14", "gives more than 10000000 output samples"},
+      {"simulation:\n  integrator: rk4\n  step: 1e-12\n", "x.yaml:3:9", "gives more than 1000000000 rk4 steps"},
+      {"tuning:\n  polish: newton\n", "x.yaml:2:11", "tuning.polish must be one of none | cobyla | bobyqa"},
+      {"tuning:\n  stall_generations: 0\n", "x.yaml:2:22", "tuning.stall_generations must be >= 1"},
+      {"manipulator:\n  l1: 0.1\n  l2: 0.1\n", "x.yaml", "trajectory at t=0 s, pose (0.6, 0.288675, 0): leg 1 out of reach"},
+      {"- 1\n- 2\n", "x.yaml:1:1", " must be a mapping"},
+  };
+  return faults;
+}
+
+}  // namespace rrr::test
