@@ -10,7 +10,8 @@ ctest --test-dir build --output-on-failure -j "$(nproc)"
 [[ "${1:-}" == "--fast" ]] && exit 0
 
 echo "test: the same suite under AddressSanitizer and UndefinedBehaviorSanitizer" >&2
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRRR_SANITIZE=ON -DRRR_WERROR=ON \
+# No -Werror here: GCC 12 warns falsely (maybe-uninitialized in std::regex) under ASan.
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRRR_SANITIZE=ON -DRRR_WERROR=OFF \
   >/dev/null
 cmake --build build-asan -j "$(nproc)"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

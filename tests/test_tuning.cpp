@@ -1,3 +1,5 @@
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -27,7 +29,8 @@ Config short_case(int threads) {
 }
 
 std::string dir(const std::string& name) {
-  const std::string d = std::string(TEST_TMP_DIR) + "/tune-" + name;
+  const std::string d =
+      std::string(TEST_TMP_DIR) + "/tune-" + std::to_string(::getpid()) + "-" + name;
   fs::remove_all(d);
   return d;
 }
