@@ -58,7 +58,8 @@ target_link_libraries(rrr_sim PUBLIC rrr_control
           SUNDIALS::sunnonlinsolfixedpoint_shared)
 
 add_library(rrr_tuning src/tuning/level1.cpp src/tuning/ga.cpp src/tuning/breakpoint_problem.cpp
-                       src/tuning/threaded_evaluator.cpp src/tuning/nlopt_search.cpp)
+                       src/tuning/threaded_evaluator.cpp src/tuning/nlopt_search.cpp
+                       src/tuning/scenario.cpp)
 target_link_libraries(rrr_tuning PUBLIC rrr_sim NLopt::nlopt Threads::Threads)
 
 add_library(rrr_io src/io/config.cpp src/io/config_writer.cpp src/io/factory.cpp

@@ -79,6 +79,11 @@ inline const std::vector<ConfigFault>& config_faults() {
       {"tuning:\n  stall_generations: 0\n", "x.yaml:2:22", "tuning.stall_generations must be >= 1"},
       {"manipulator:\n  l1: 0.1\n  l2: 0.1\n", "x.yaml", "trajectory at t=0 s, pose (0.6, 0.288675, 0): leg 1 out of reach"},
       {"- 1\n- 2\n", "x.yaml:1:1", " must be a mapping"},
+      {"tuning:\n  scenarios: [{name: a, payload: {mass: -1}}]\n", "x.yaml:2:41", "tuning.scenarios.0.payload.mass must be >= 0"},
+      {"tuning:\n  scenarios: [{name: a, links: {l4: 1}}]\n", "x.yaml:2:33", "tuning.scenarios.0.links.l4 is not a known key"},
+      {"tuning:\n  scenarios: [{name: a, trajectory: {type: line, from: [2, 2, 0], to: [2, 2, 0]}}]\n", "x.yaml:2:37", "tuning.scenarios.0.trajectory at t=0 s"},
+      {"tuning:\n  monte_carlo: {count: 3, mass_error: 0.7}\n", "x.yaml:2:39", "tuning.monte_carlo.mass_error must be < 0.5"},
+      {"tuning:\n  scenario_fitness: median\n", "x.yaml:2:21", "must be one of worst | mean"},
   };
   return faults;
 }

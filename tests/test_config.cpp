@@ -72,6 +72,9 @@ TEST_CASE("Overrides by dotted path (--set) are validated like the file", "[conf
 
 TEST_CASE("The resolved config reloads to the same config", "[config]") {
   Config a = load_default_config({"controllers.1.breakpoints.error=[0.1, 0.7]",
+                                  "tuning.scenarios=[{name: s1, payload: {mass: 0.1}, "
+                                  "trajectory: {type: line, from: [0.5, 0.3, 0], to: [0.52, 0.3, 0]}}]",
+                                  "tuning.monte_carlo={count: 2, length_error: 0.01}",
                                   "manipulator.working_modes=[1, -1, 1]",
                                   "trajectory.center=[0.5, 0.3]"});
   const std::string yaml = resolved_config_yaml(a);
@@ -80,6 +83,9 @@ TEST_CASE("The resolved config reloads to the same config", "[config]") {
   CHECK(b.controllers[1].error.s1 == 0.1);
   CHECK(b.manipulator.working_modes[1] == -1);
   CHECK(b.manipulator.proximal.inertia == 0.0026666666666666666);
+  REQUIRE(b.tuning.scenarios.size() == 1);
+  CHECK(b.tuning.scenarios[0].trajectory.type == "line");
+  CHECK(b.tuning.monte_carlo.count == 2);
 }
 
 TEST_CASE("The embedded default is configs/paper.yaml", "[config]") {

@@ -6,7 +6,9 @@
 
 #include "rrr/io/config.hpp"
 #include "rrr/io/csv.hpp"
+#include "rrr/io/factory.hpp"
 #include "rrr/io/tuner.hpp"
+#include "rrr/tuning/breakpoint_problem.hpp"
 #include "rrr/tuning/nlopt_search.hpp"
 #include "rrr/tuning/threaded_evaluator.hpp"
 #include "support.hpp"
@@ -146,4 +148,40 @@ TEST_CASE("Each NLopt algorithm finds a known constrained optimum", "[tuning]") 
     CHECK(r.best.e.objective == Approx(0.02).margin(1e-4));
     CHECK(rows >= 1);
   }
+}
+
+TEST_CASE("Worst-case fitness over scenarios is the maximum of the single-scenario ones",
+          "[tuning][scenarios]") {
+  Config c = load_default_config(
+      {"trajectory.duration=0.5", "simulation.output_dt=2e-3",
+       "tuning.scenarios=[{name: heavy, payload: {mass: 0.4, inertia: 0.001}}, "
+       "{name: long, links: {l1: 1.03, l2: 0.98, mass: 1.2}}]",
+       "tuning.monte_carlo={count: 2, seed: 3, payload_mass: 0.2, length_error: 0.01}"});
+  const std::vector<Scenario> scenarios = make_scenarios(c);
+  REQUIRE(scenarios.size() == 5);
+  CHECK(scenarios[0].name == "nominal");
+  CHECK(scenarios[1].plant.platform_mass == Approx(0.9));
+  CHECK(scenarios[2].plant.l1 == Approx(0.412));
+  CHECK(scenarios[2].plant.distal.mass == Approx(0.24));
+  CHECK(scenarios[4].name == "mc2");
+  CHECK(make_scenarios(c)[4].plant.l2 == scenarios[4].plant.l2);  // the same seed, the same draws
+
+  BreakpointProblem worst{c.manipulator, scenarios, false, FuzzyScaling{}, Inference::MinMax, {}, 0.0, 1.0};
+  BreakpointProblem mean = worst;
+  mean.mean_fitness = true;
+  const ga::Genes x{0.1, 0.5, 0.2, 0.6};
+  double max_objective = 0.0, sum = 0.0, max_violation = 0.0;
+  for (const Scenario& s : scenarios) {
+    BreakpointProblem single = worst;
+    single.scenarios = {s};
+    const ga::Evaluation e = single.evaluate(x);
+    max_objective = std::max(max_objective, e.objective);
+    max_violation = std::max(max_violation, e.violation);
+    sum += e.objective;
+  }
+  const ga::Evaluation w = worst.evaluate(x), m = mean.evaluate(x);
+  CHECK(w.objective == max_objective);
+  CHECK(w.violation == max_violation);
+  CHECK(m.objective == Approx(sum / 5.0).epsilon(1e-15));
+  CHECK(max_violation > 0.0);  // the 1 N m bound is exceeded somewhere: the max is not trivial
 }

@@ -15,7 +15,29 @@ struct RunOptions {
   std::string dir;
   std::vector<std::string> sets;
   bool quiet = false;
+  bool scenarios = false;
 };
+
+/// Per controller, the spread of its figures over the scenarios.
+void print_spread(const std::vector<ControllerRun>& runs) {
+  std::printf("\n%-16s %9s %12s %12s %12s %10s\n", "controller", "scenarios", "min_e_xy[m]",
+              "mean_e_xy[m]", "max_e_xy[m]", "|tau|[Nm]");
+  for (size_t a = 0; a < runs.size();) {
+    const std::string name = runs[a].name.substr(0, runs[a].name.find('@'));
+    double lo = 1e300, hi = 0.0, sum = 0.0, tau = 0.0;
+    size_t b = a;
+    for (; b < runs.size() && runs[b].name.rfind(name + "@", 0) == 0; ++b) {
+      const RunMetrics& m = runs[b].result.metrics;
+      lo = std::min(lo, m.max_e_xy);
+      hi = std::max(hi, m.max_e_xy);
+      sum += m.max_e_xy;
+      tau = std::max(tau, m.max_abs_tau_all);
+    }
+    std::printf("%-16s %9zu %12.6f %12.6f %12.6f %10.4f\n", name.c_str(), b - a, lo,
+                sum / double(b - a), hi, tau);
+    a = b;
+  }
+}
 
 /// The paper's Table 4 with the tracking errors, one row per controller.
 void print_table(const std::vector<ControllerRun>& runs) {
@@ -39,6 +61,9 @@ void setup_run(CLI::App& app, Action& action) {
   cmd->add_option("--set", opt->sets, "override a config value: KEY=VALUE, e.g. controllers.0.kp=12")
       ->take_all();
   cmd->add_flag("-q,--quiet", opt->quiet, "no statistics on stderr");
+  cmd->add_flag("--scenarios", opt->scenarios,
+                "run every controller in every scenario of tuning.scenarios and "
+                "tuning.monte_carlo too (runs named controller@scenario) and report the spread");
   cmd->callback([opt, &action] {
     action = [opt] {
       Config config = load(opt->config, opt->sets);
@@ -56,9 +81,11 @@ void setup_run(CLI::App& app, Action& action) {
       const std::string dir = opt->dir.empty() ? config.output_dir : opt->dir;
       prepare_output_dir(dir);
       config.simulation.stop = &interrupt_flag();
-      const std::vector<ControllerRun> runs = run_all(config);
+      const std::vector<ControllerRun> runs =
+          opt->scenarios ? run_scenarios(config) : run_all(config);
       write_run_files(dir, config, runs);
       print_table(runs);
+      if (opt->scenarios) print_spread(runs);
       std::fflush(stdout);
       int status = 0;
       for (const ControllerRun& r : runs) {

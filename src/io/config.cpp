@@ -102,6 +102,7 @@ class Section {
   }
 
   bool has(const std::string& key) const { return node_ && node_[key]; }
+  /// The value of key; check has(key) first (a missing key gives a null node).
   YAML::Node get(const std::string& key) const { return node_ ? node_[key] : YAML::Node(); }
   std::string join(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   Reader& reader() { return r_; }
@@ -266,8 +267,9 @@ void read_manipulator(Reader& r, const YAML::Node& node, Manipulator& m) {
   m.gravity = s.vec<2>("gravity", m.gravity);
 }
 
-void read_trajectory(Reader& r, const YAML::Node& node, TrajectoryConfig& t) {
-  Section s(r, node, "trajectory",
+void read_trajectory(Reader& r, const YAML::Node& node, TrajectoryConfig& t,
+                     const std::string& path = "trajectory") {
+  Section s(r, node, path,
             {"type", "duration", "center", "radius", "start_angle", "turns", "phi", "from", "to",
              "points", "file"});
   t.type = s.text("type", t.type, {"circle", "line", "waypoints", "csv"});
@@ -457,7 +459,8 @@ void read_tuning(Reader& r, const YAML::Node& node, TuningConfig& t) {
   Section s(r, node, "tuning",
             {"controller", "algorithm", "population", "generations", "elite",
              "crossover_fraction", "crossover_ratio", "bits", "penalty", "torque_bound", "seed",
-             "threads", "stall_generations", "polish"});
+             "threads", "stall_generations", "polish", "scenarios", "monte_carlo",
+             "scenario_fitness"});
   t.controller = s.text("controller", t.controller);
   t.algorithm = s.text("algorithm", t.algorithm,
                        {"ga", "isres", "esch", "crs2", "direct-l", "direct", "mlsl"});
@@ -489,6 +492,49 @@ void read_tuning(Reader& r, const YAML::Node& node, TuningConfig& t) {
   t.threads = s.integer("threads", t.threads, 0);
   t.stall_generations = s.integer("stall_generations", t.stall_generations, 1);
   t.polish = s.text("polish", t.polish, {"none", "cobyla", "bobyqa"});
+  t.scenario_mean = s.text("scenario_fitness", "worst", {"worst", "mean"}) == "mean";
+  if (s.has("scenarios")) {
+    const YAML::Node list = s.get("scenarios");
+    if (!list.IsSequence()) {
+      r.fail(list, "tuning.scenarios", "must be a list of scenarios (got " + show(list) + ")");
+    } else {
+      for (size_t k = 0; k < list.size(); ++k) {
+        const std::string path = "tuning.scenarios." + std::to_string(k);
+        Section sc(r, list[k], path, {"name", "payload", "links", "trajectory", "control_dt"});
+        ScenarioConfig c;
+        sc.require("name");
+        c.name = sc.text("name", "scenario" + std::to_string(k + 1));
+        Section pay(r, sc.get("payload"), sc.join("payload"), {"mass", "inertia"});
+        c.payload_mass = pay.number("mass", 0.0, non_negative);
+        c.payload_inertia = pay.number("inertia", 0.0, non_negative);
+        Section links(r, sc.get("links"), sc.join("links"), {"l1", "l2", "l3", "mass"});
+        c.l1_scale = links.number("l1", 1.0, positive);
+        c.l2_scale = links.number("l2", 1.0, positive);
+        c.l3_scale = links.number("l3", 1.0, positive);
+        c.mass_scale = links.number("mass", 1.0, positive);
+        if (sc.has("trajectory")) {
+          c.own_trajectory = true;
+          read_trajectory(r, sc.get("trajectory"), c.trajectory, sc.join("trajectory"));
+        }
+        c.control_dt = sc.number("control_dt", -1.0, non_negative);
+        for (const auto& other : t.scenarios)
+          if (other.name == c.name)
+            r.fail(sc.get("name"), sc.join("name"), "repeats the name '" + c.name + "'");
+        t.scenarios.push_back(c);
+      }
+    }
+  }
+  Section mc(r, s.get("monte_carlo"), s.join("monte_carlo"),
+             {"count", "seed", "payload_mass", "payload_inertia", "length_error", "mass_error"});
+  t.monte_carlo.count = mc.integer("count", 0, 0);
+  t.monte_carlo.seed = mc.integer("seed", 1, 0);
+  t.monte_carlo.payload_mass = mc.number("payload_mass", 0.0, non_negative);
+  t.monte_carlo.payload_inertia = mc.number("payload_inertia", 0.0, non_negative);
+  t.monte_carlo.length_error = mc.number("length_error", 0.0, non_negative);
+  t.monte_carlo.mass_error = mc.number("mass_error", 0.0, non_negative);
+  for (const char* k : {"length_error", "mass_error"})
+    if (mc.number(k, 0.0, non_negative) >= 0.5)
+      r.fail(mc.get(k), mc.join(k), "must be < 0.5 (a relative error)");
 }
 
 /// Applies "a.b.0.c=VALUE" to the document.
@@ -592,6 +638,13 @@ Config parse_config(const std::string& text, const std::string& source,
       }
     }
   }
+  if (!top.has("controllers")) {
+    // model.md section 7's pair: the PD and the fuzzy PD with Tables 2 and 3.
+    ControllerConfig pd, fuzzy;
+    pd.name = pd.type = "pd";
+    fuzzy.name = fuzzy.type = "fuzzy_pd";
+    c.controllers = {pd, fuzzy};
+  }
   read_tuning(r, top.get("tuning"), c.tuning);
   Section out(r, top.get("output"), "output", {"dir"});
   c.output_dir = out.text("dir", c.output_dir);
@@ -609,6 +662,21 @@ Config parse_config(const std::string& text, const std::string& source,
     r.fail(top.get("trajectory"), "trajectory", buf + check.reason);
     throw ConfigError(r.errors);
   }
+  for (size_t k = 0; k < c.tuning.scenarios.size(); ++k) {
+    const ScenarioConfig& sc = c.tuning.scenarios[k];
+    if (!sc.own_trajectory) continue;
+    const auto t = make_trajectory(sc.trajectory);
+    const TrajectoryCheck ck = check_trajectory(
+        c.manipulator, *t, std::min(c.simulation.output_dt, sc.trajectory.duration / 1000.0));
+    if (!ck.ok) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "at t=%.6g s, pose (%.6g, %.6g, %.6g): ", ck.t, ck.p(0),
+                    ck.p(1), ck.p(2));
+      r.fail(top.get("tuning")["scenarios"][k]["trajectory"],
+             "tuning.scenarios." + std::to_string(k) + ".trajectory", buf + ck.reason);
+    }
+  }
+  if (!r.errors.empty()) throw ConfigError(r.errors);
   return c;
 }
 

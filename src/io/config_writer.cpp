@@ -29,6 +29,34 @@ void kv(YAML::Emitter& e, const char* key, double v) {
   num(e, v);
 }
 
+void trajectory(YAML::Emitter& e, const TrajectoryConfig& t) {
+  e << YAML::BeginMap;
+  e << YAML::Key << "type" << YAML::Value << t.type;
+  kv(e, "duration", t.duration);
+  if (t.type == "circle") {
+    e << YAML::Key << "center" << YAML::Value;
+    list(e, t.center);
+    kv(e, "radius", t.radius);
+    kv(e, "start_angle", t.start_angle);
+    kv(e, "turns", t.turns);
+    kv(e, "phi", t.phi);
+  } else if (t.type == "line") {
+    e << YAML::Key << "from" << YAML::Value;
+    list(e, t.from);
+    e << YAML::Key << "to" << YAML::Value;
+    list(e, t.to);
+  } else if (t.type == "waypoints") {
+    e << YAML::Key << "points" << YAML::Value << YAML::BeginSeq;
+    for (size_t k = 0; k < t.times.size(); ++k)
+      list(e, Eigen::Vector4d(t.times[k], t.poses[k](0), t.poses[k](1), t.poses[k](2)));
+    e << YAML::EndSeq;
+  } else {
+    e << YAML::Key << "file" << YAML::Value << t.file;
+  }
+  e << YAML::EndMap;
+
+}
+
 }  // namespace
 
 std::string resolved_config_yaml(const Config& c) {
@@ -54,31 +82,8 @@ std::string resolved_config_yaml(const Config& c) {
   list(e, m.gravity);
   e << YAML::EndMap;
 
-  const TrajectoryConfig& t = c.trajectory;
-  e << YAML::Key << "trajectory" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "type" << YAML::Value << t.type;
-  kv(e, "duration", t.duration);
-  if (t.type == "circle") {
-    e << YAML::Key << "center" << YAML::Value;
-    list(e, t.center);
-    kv(e, "radius", t.radius);
-    kv(e, "start_angle", t.start_angle);
-    kv(e, "turns", t.turns);
-    kv(e, "phi", t.phi);
-  } else if (t.type == "line") {
-    e << YAML::Key << "from" << YAML::Value;
-    list(e, t.from);
-    e << YAML::Key << "to" << YAML::Value;
-    list(e, t.to);
-  } else if (t.type == "waypoints") {
-    e << YAML::Key << "points" << YAML::Value << YAML::BeginSeq;
-    for (size_t k = 0; k < t.times.size(); ++k)
-      list(e, Eigen::Vector4d(t.times[k], t.poses[k](0), t.poses[k](1), t.poses[k](2)));
-    e << YAML::EndSeq;
-  } else {
-    e << YAML::Key << "file" << YAML::Value << t.file;
-  }
-  e << YAML::EndMap;
+  e << YAML::Key << "trajectory" << YAML::Value;
+  trajectory(e, c.trajectory);
 
   const SimulationSettings& s = c.simulation;
   e << YAML::Key << "simulation" << YAML::Value << YAML::BeginMap;
@@ -165,6 +170,40 @@ std::string resolved_config_yaml(const Config& c) {
   e << YAML::Key << "threads" << YAML::Value << g.threads;
   e << YAML::Key << "stall_generations" << YAML::Value << g.stall_generations;
   e << YAML::Key << "polish" << YAML::Value << g.polish;
+  e << YAML::Key << "scenario_fitness" << YAML::Value << (g.scenario_mean ? "mean" : "worst");
+  if (!g.scenarios.empty()) {
+    e << YAML::Key << "scenarios" << YAML::Value << YAML::BeginSeq;
+    for (const ScenarioConfig& sc : g.scenarios) {
+      e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << sc.name;
+      e << YAML::Key << "payload" << YAML::Value << YAML::Flow << YAML::BeginMap;
+      kv(e, "mass", sc.payload_mass);
+      kv(e, "inertia", sc.payload_inertia);
+      e << YAML::EndMap << YAML::Key << "links" << YAML::Value << YAML::Flow << YAML::BeginMap;
+      kv(e, "l1", sc.l1_scale);
+      kv(e, "l2", sc.l2_scale);
+      kv(e, "l3", sc.l3_scale);
+      kv(e, "mass", sc.mass_scale);
+      e << YAML::EndMap;
+      if (sc.own_trajectory) {
+        e << YAML::Key << "trajectory" << YAML::Value;
+        trajectory(e, sc.trajectory);
+      }
+      if (sc.control_dt >= 0.0) kv(e, "control_dt", sc.control_dt);
+      e << YAML::EndMap;
+    }
+    e << YAML::EndSeq;
+  }
+  if (g.monte_carlo.count > 0) {
+    const MonteCarloConfig& mc = g.monte_carlo;
+    e << YAML::Key << "monte_carlo" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    e << YAML::Key << "count" << YAML::Value << mc.count << YAML::Key << "seed" << YAML::Value
+      << mc.seed;
+    kv(e, "payload_mass", mc.payload_mass);
+    kv(e, "payload_inertia", mc.payload_inertia);
+    kv(e, "length_error", mc.length_error);
+    kv(e, "mass_error", mc.mass_error);
+    e << YAML::EndMap;
+  }
   e << YAML::EndMap;
 
   e << YAML::Key << "output" << YAML::Value << YAML::BeginMap << YAML::Key << "dir"

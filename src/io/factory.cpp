@@ -1,5 +1,6 @@
 #include "rrr/io/factory.hpp"
 
+#include <random>
 #include <stdexcept>
 
 namespace rrr {
@@ -13,6 +14,33 @@ std::unique_ptr<Trajectory> make_trajectory(const TrajectoryConfig& t) {
     return std::make_unique<WaypointTrajectory>(t.duration, t.times, t.poses);
   if (t.type == "csv") return std::make_unique<SplineTrajectory>(t.duration, t.times, t.poses);
   throw std::invalid_argument("unknown trajectory type " + t.type);
+}
+
+std::vector<Scenario> make_scenarios(const Config& c) {
+  std::shared_ptr<const Trajectory> nominal = make_trajectory(c.trajectory);
+  std::vector<Scenario> out{{"nominal", c.manipulator, nominal, c.simulation}};
+  for (const ScenarioConfig& sc : c.tuning.scenarios) {
+    Scenario s{sc.name,
+               vary(c.manipulator, {sc.payload_mass, sc.payload_inertia, sc.l1_scale,
+                                    sc.l2_scale, sc.l3_scale, sc.mass_scale}),
+               sc.own_trajectory ? make_trajectory(sc.trajectory) : nominal, c.simulation};
+    if (sc.control_dt >= 0.0) s.simulation.control_dt = sc.control_dt;
+    out.push_back(s);
+  }
+  const MonteCarloConfig& mc = c.tuning.monte_carlo;
+  std::mt19937_64 rng(uint64_t(mc.seed));  // its output sequence is fixed by the standard
+  auto uniform = [&](double a, double b) { return a + (b - a) * double(rng() >> 11) * 0x1.0p-53; };
+  for (int k = 0; k < mc.count; ++k) {
+    PlantVariation v;
+    v.payload_mass = uniform(0.0, mc.payload_mass);
+    v.payload_inertia = uniform(0.0, mc.payload_inertia);
+    v.l1_scale = uniform(1.0 - mc.length_error, 1.0 + mc.length_error);
+    v.l2_scale = uniform(1.0 - mc.length_error, 1.0 + mc.length_error);
+    v.l3_scale = uniform(1.0 - mc.length_error, 1.0 + mc.length_error);
+    v.mass_scale = uniform(1.0 - mc.mass_error, 1.0 + mc.mass_error);
+    out.push_back({"mc" + std::to_string(k + 1), vary(c.manipulator, v), nominal, c.simulation});
+  }
+  return out;
 }
 
 Fis make_fis(const ControllerConfig& c) {

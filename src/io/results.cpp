@@ -198,9 +198,9 @@ void write_run_files(const std::string& dir, const Config& resolved,
     std::error_code ec;
     fs::create_directories(sub, ec);
     if (ec) throw OutputError(sub + ": cannot create (" + ec.message() + ")");
-    bool fuzzy = false;
+    bool fuzzy = false;  // the controller of "name" or "name@scenario"
     for (const auto& k : resolved.controllers)
-      if (k.name == c.name) fuzzy = k.type == "fuzzy_pd";
+      if (k.name == c.name.substr(0, c.name.find('@'))) fuzzy = k.type == "fuzzy_pd";
     write_file_atomically(sub + "/trajectory.csv", trajectory_csv(c.result));
     write_file_atomically(sub + "/torques.csv", torques_csv(c.result, fuzzy));
   }

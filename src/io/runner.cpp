@@ -34,6 +34,22 @@ void resolve_auto_scaling(Config& config) {
   }
 }
 
+std::vector<ControllerRun> run_scenarios(Config& config) {
+  resolve_auto_scaling(config);
+  const std::vector<Scenario> scenarios = make_scenarios(config);
+  std::vector<ControllerRun> runs;
+  for (const ControllerConfig& c : config.controllers) {
+    const ControlLaw law = make_control_law(c);
+    for (const Scenario& s : scenarios) {
+      ControllerRun run;
+      run.name = c.name + "@" + s.name;
+      run.result = simulate_mismatched(s.plant, config.manipulator, *s.trajectory, law, s.simulation);
+      runs.push_back(std::move(run));
+    }
+  }
+  return runs;
+}
+
 std::vector<ControllerRun> run_all(Config& config) {
   resolve_auto_scaling(config);
   std::vector<ControllerRun> runs;

@@ -133,8 +133,8 @@ TuneOutcome tune(const Config& config, const TuneOptions& opt) {
 
   const Defuzzifier defuzz = fuzzy->samples > 1 ? Defuzzifier{CentroidRule::Discrete, fuzzy->samples}
                                                 : Defuzzifier{CentroidRule::Exact, 0};
-  BreakpointProblem problem{config.manipulator, *trajectory, config.simulation, scaling,
-                            fuzzy->inference, defuzz, fuzzy->torque_limit, bound};
+  BreakpointProblem problem{config.manipulator, make_scenarios(config), tc.scenario_mean,
+                            scaling, fuzzy->inference, defuzz, fuzzy->torque_limit, bound};
   auto fuzzy_run = [&](const std::string& name, Breakpoints e, Breakpoints r) {
     return run_law(name, config, *trajectory,
                    fuzzy_pd_law(scaling, e, r, fuzzy->inference, defuzz, fuzzy->torque_limit));
@@ -237,6 +237,22 @@ TuneOutcome tune(const Config& config, const TuneOptions& opt) {
   rows.push_back(fuzzy_run("fuzzy_pd_uniform", kUniform, kUniform));
   rows.push_back(fuzzy_run("fuzzy_pd_paper", kTable3Error, kTable3Rate));
   rows.push_back(fuzzy_run("fuzzy_pd_tuned", {best.x[0], best.x[1]}, {best.x[2], best.x[3]}));
+  // Robust tuning: the PD and the tuned fuzzy PD in every further scenario too.
+  for (size_t k = 1; k < problem.scenarios.size(); ++k) {
+    const Scenario& sc = problem.scenarios[k];
+    SimulationSettings s = sc.simulation;
+    s.keep_samples = false;
+    for (const bool tuned : {false, true}) {
+      ControllerRun r;
+      r.name = std::string(tuned ? "fuzzy_pd_tuned@" : "pd@") + sc.name;
+      const ControlLaw law = tuned ? fuzzy_pd_law(scaling, {best.x[0], best.x[1]},
+                                                  {best.x[2], best.x[3]}, fuzzy->inference,
+                                                  defuzz, fuzzy->torque_limit)
+                                   : make_control_law(pd);
+      r.result = simulate_mismatched(sc.plant, config.manipulator, *sc.trajectory, law, s);
+      rows.push_back(r);
+    }
+  }
   write_file_atomically(opt.dir + "/summary.csv", summary_csv(rows));
   out.simulations = evaluator.computed();
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

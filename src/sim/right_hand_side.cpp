@@ -11,9 +11,10 @@ namespace {
 constexpr double kSingularDeterminant = 1e-6;
 }  // namespace
 
-RightHandSide::RightHandSide(const Manipulator& m, const Trajectory& trajectory,
-                             const ControlLaw& law, const Pose& warm)
-    : m_(m), trajectory_(trajectory), law_(law), warm_(warm) {}
+RightHandSide::RightHandSide(const Manipulator& plant, const Manipulator& model,
+                             const Trajectory& trajectory, const ControlLaw& law,
+                             const Pose& warm)
+    : m_(plant), model_(model), trajectory_(trajectory), law_(law), warm_(warm) {}
 
 void RightHandSide::refuse(double t, const char* why, const Vec3& q, const Pose& p) {
   refusal_.why = why;
@@ -23,7 +24,7 @@ void RightHandSide::refuse(double t, const char* why, const Vec3& q, const Pose&
 }
 
 ControlOutput RightHandSide::control(double t, const Vec3& q, const Vec3& dq) const {
-  const JointReference ref = joint_reference(m_, trajectory_.at(t));
+  const JointReference ref = joint_reference(model_, trajectory_.at(t));
   return law_.evaluate(t, q, dq, ref.q_d, ref.dq_d);
 }
 

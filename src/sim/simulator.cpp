@@ -36,15 +36,17 @@ SimulationResult simulate(const Manipulator& m, const Trajectory& trajectory,
   return simulate(m, trajectory, law, settings, rest_at_start(m, trajectory));
 }
 
-SimulationResult simulate(const Manipulator& m, const Trajectory& trajectory,
-                          const ControlLaw& law, const SimulationSettings& settings,
-                          const InitialState& initial) {
+namespace {
+
+SimulationResult run(const Manipulator& m, const Manipulator& model, const Trajectory& trajectory,
+                     const ControlLaw& law, const SimulationSettings& settings,
+                     const InitialState& initial) {
   const auto start = std::chrono::steady_clock::now();
   const double T = trajectory.duration();
   const double eps = 1e-9 * std::max(1.0, T);
   const bool hold = settings.control_dt > 0.0;
 
-  RightHandSide f(m, trajectory, law, initial.p);
+  RightHandSide f(m, model, trajectory, law, initial.p);
   double y[6] = {initial.q(0), initial.q(1), initial.q(2), initial.dq(0), initial.dq(1),
                  initial.dq(2)};
 
@@ -65,7 +67,7 @@ SimulationResult simulate(const Manipulator& m, const Trajectory& trajectory,
     }
     s.p = fk.p;
     f.set_warm(fk.p);
-    const JointReference ref = joint_reference(m, trajectory.at(t));
+    const JointReference ref = joint_reference(model, trajectory.at(t));
     s.p_d = ref.pose.p;
     s.q_d = ref.q_d;
     s.control = law.evaluate(t, s.q, s.dq, ref.q_d, ref.dq_d);
@@ -133,6 +135,28 @@ SimulationResult simulate(const Manipulator& m, const Trajectory& trajectory,
   result.metrics = metrics.result();
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+}  // namespace
+
+SimulationResult simulate(const Manipulator& m, const Trajectory& trajectory,
+                          const ControlLaw& law, const SimulationSettings& settings,
+                          const InitialState& initial) {
+  return run(m, m, trajectory, law, settings, initial);
+}
+
+SimulationResult simulate_mismatched(const Manipulator& plant, const Manipulator& model,
+                                     const Trajectory& trajectory, const ControlLaw& law,
+                                     const SimulationSettings& settings) {
+  InitialState x0 = rest_at_start(model, trajectory);
+  const NewtonResult fk = forward_kinematics_newton(plant, x0.q, x0.p);
+  if (!fk.converged) {
+    SimulationResult r;
+    r.status = "the plant cannot assemble at the model's start joints q_d(0)";
+    return r;
+  }
+  x0.p = fk.p;
+  return run(plant, model, trajectory, law, settings, x0);
 }
 
 }  // namespace rrr

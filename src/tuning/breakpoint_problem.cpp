@@ -23,20 +23,25 @@ ga::Problem BreakpointProblem::search_space(int bits) const {
   return p;
 }
 
-SimulationResult BreakpointProblem::simulate_candidate(const ga::Genes& x) const {
-  const ControlLaw law = fuzzy_pd_law(scaling, {x[0], x[1]}, {x[2], x[3]}, inference,
-                                      defuzzifier, torque_limit);
-  return simulate(manipulator, trajectory, law, simulation);
-}
-
-ga::Evaluation BreakpointProblem::evaluate(const ga::Genes& x) const {
-  SimulationSettings quiet = simulation;
+ga::Evaluation BreakpointProblem::evaluate(const ga::Genes& x, const Scenario& s) const {
+  SimulationSettings quiet = s.simulation;
   quiet.keep_samples = false;
   const ControlLaw law = fuzzy_pd_law(scaling, {x[0], x[1]}, {x[2], x[3]}, inference,
                                       defuzzifier, torque_limit);
-  const SimulationResult r = simulate(manipulator, trajectory, law, quiet);
+  const SimulationResult r = simulate_mismatched(s.plant, model, *s.trajectory, law, quiet);
   if (!r.complete) return {1.0, 1.0};
   return {r.metrics.max_e_xy, std::max(0.0, r.metrics.max_abs_tau_all / torque_bound - 1.0)};
+}
+
+ga::Evaluation BreakpointProblem::evaluate(const ga::Genes& x) const {
+  ga::Evaluation all{0.0, 0.0};
+  for (const Scenario& s : scenarios) {
+    const ga::Evaluation e = evaluate(x, s);
+    all.objective = mean_fitness ? all.objective + e.objective / double(scenarios.size())
+                                 : std::max(all.objective, e.objective);
+    all.violation = std::max(all.violation, e.violation);
+  }
+  return all;
 }
 
 }  // namespace rrr

@@ -50,6 +50,26 @@ struct ControllerConfig {
   double torque_limit = 0.0;  ///< 0 = none [N m]
 };
 
+/// One listed robustness scenario (tuning.scenarios): the plant's variation from the nominal
+/// manipulator, optionally its own trajectory and control period.
+struct ScenarioConfig {
+  std::string name;
+  double payload_mass = 0.0, payload_inertia = 0.0;
+  double l1_scale = 1.0, l2_scale = 1.0, l3_scale = 1.0, mass_scale = 1.0;
+  bool own_trajectory = false;
+  TrajectoryConfig trajectory;
+  double control_dt = -1.0;  ///< < 0: the nominal simulation.control_dt
+};
+
+/// Randomly drawn scenarios (tuning.monte_carlo): payloads uniform on [0, max], length and
+/// link-mass scale factors uniform on [1 - error, 1 + error].
+struct MonteCarloConfig {
+  int count = 0;
+  int seed = 1;
+  double payload_mass = 0.0, payload_inertia = 0.0;
+  double length_error = 0.0, mass_error = 0.0;
+};
+
 struct TuningConfig {
   std::string controller = "fuzzy_pd";
   std::string algorithm = "ga";
@@ -67,6 +87,9 @@ struct TuningConfig {
   int threads = 0;
   int stall_generations = 50;  ///< the GA stops when its best has not improved for this many
   std::string polish = "none";  ///< NLopt algorithms: none | cobyla | bobyqa local polish
+  std::vector<ScenarioConfig> scenarios;
+  MonteCarloConfig monte_carlo;
+  bool scenario_mean = false;  ///< scenario_fitness: worst (default) | mean
 };
 
 struct Config {

@@ -6,6 +6,7 @@
 #include "rrr/control/controllers.hpp"
 #include "rrr/control/trajectory.hpp"
 #include "rrr/io/config.hpp"
+#include "rrr/tuning/scenario.hpp"
 
 namespace rrr {
 
@@ -13,6 +14,10 @@ std::unique_ptr<Trajectory> make_trajectory(const TrajectoryConfig& t);
 
 /// The FIS of a fuzzy_pd controller (breakpoints, inference, centroid).
 Fis make_fis(const ControllerConfig& c);
+
+/// The robustness scenarios of a config: "nominal" first, then tuning.scenarios in order,
+/// then tuning.monte_carlo's draws ("mc1", "mc2", ...; the same seed, the same draws).
+std::vector<Scenario> make_scenarios(const Config& c);
 
 /// The control law of a controller; a fuzzy_pd with scaling: auto must have been resolved.
 ControlLaw make_control_law(const ControllerConfig& c);

@@ -19,4 +19,8 @@ ControllerRun run_controller(const Config& config, const ControllerConfig& contr
 /// resolve_auto_scaling, then every controller in order.
 std::vector<ControllerRun> run_all(Config& config);
 
+/// resolve_auto_scaling, then every controller in every scenario of make_scenarios (the
+/// plant varied, the controller's model nominal); runs are named "controller@scenario".
+std::vector<ControllerRun> run_scenarios(Config& config);
+
 }  // namespace rrr

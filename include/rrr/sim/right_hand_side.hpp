@@ -13,9 +13,11 @@ namespace rrr {
 
 class RightHandSide {
  public:
+  /// plant: the mechanism simulated; model: the one the controller believes in (its desired
+  /// joints come from the model's inverse kinematics; the same object when they agree).
   /// warm: the platform pose matching the initial q (the first Newton guess).
-  RightHandSide(const Manipulator& m, const Trajectory& trajectory, const ControlLaw& law,
-                const Pose& warm);
+  RightHandSide(const Manipulator& plant, const Manipulator& model, const Trajectory& trajectory,
+                const ControlLaw& law, const Pose& warm);
 
   /// SUNDIALS' contract: 0 success, 1 recoverable (Newton failed or a type II singularity:
   /// a smaller step may help), -1 unrecoverable (a non-finite state).
@@ -47,6 +49,7 @@ class RightHandSide {
 
  private:
   const Manipulator& m_;
+  const Manipulator& model_;
   const Trajectory& trajectory_;
   const ControlLaw& law_;
   bool holding_ = false;

@@ -61,4 +61,11 @@ SimulationResult simulate(const Manipulator& m, const Trajectory& trajectory,
 SimulationResult simulate(const Manipulator& m, const Trajectory& trajectory,
                           const ControlLaw& law, const SimulationSettings& settings);
 
+/// A plant that differs from the controller's model (a robustness scenario: a payload, link
+/// errors): the desired joints come from the model's inverse kinematics, the motion from the
+/// plant. It starts at rest at the model's q_d(0), assembled as the plant near p_d(0).
+SimulationResult simulate_mismatched(const Manipulator& plant, const Manipulator& model,
+                                     const Trajectory& trajectory, const ControlLaw& law,
+                                     const SimulationSettings& settings);
+
 }  // namespace rrr

@@ -7,13 +7,14 @@
 #include "rrr/control/trajectory.hpp"
 #include "rrr/sim/simulator.hpp"
 #include "rrr/tuning/ga.hpp"
+#include "rrr/tuning/scenario.hpp"
 
 namespace rrr {
 
 struct BreakpointProblem {
-  const Manipulator& manipulator;
-  const Trajectory& trajectory;
-  SimulationSettings simulation;
+  const Manipulator& model;         ///< the controller's (nominal) model
+  std::vector<Scenario> scenarios;  ///< the nominal case first; robust tuning adds more
+  bool mean_fitness = false;        ///< false: the worst case over the scenarios
   FuzzyScaling scaling;  ///< from level 1
   Inference inference = Inference::MinMax;
   Defuzzifier defuzzifier;
@@ -23,10 +24,11 @@ struct BreakpointProblem {
   /// Bounds and ordering: each breakpoint in [delta, 1 - delta] and S2_w - S1_w >= delta,
   /// with delta = 2^-bits (one grid step) or 1e-3 for real-coded genes.
   ga::Problem search_space(int bits) const;
-  /// The simulation of one candidate; a failed run is returned as such.
-  SimulationResult simulate_candidate(const ga::Genes& x) const;
-  /// objective = max e_xy [m]; violation = max(0, max |tau| / torque_bound - 1). A run that
-  /// fails (a singularity) is infeasible: objective 1 m, violation 1.
+  /// One scenario: objective = max e_xy [m]; violation = max(0, max |tau| / torque_bound - 1).
+  /// A run that fails (a singularity) is infeasible: objective 1 m, violation 1.
+  ga::Evaluation evaluate(const ga::Genes& x, const Scenario& s) const;
+  /// Over all scenarios: the worst (or mean) objective, the worst violation; any failed run
+  /// makes the candidate infeasible.
   ga::Evaluation evaluate(const ga::Genes& x) const;
 };
 
