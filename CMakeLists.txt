@@ -59,8 +59,17 @@ target_link_libraries(rrr_sim PUBLIC rrr_control
 
 add_library(rrr_tuning src/tuning/level1.cpp src/tuning/ga.cpp src/tuning/breakpoint_problem.cpp
                        src/tuning/threaded_evaluator.cpp src/tuning/nlopt_search.cpp
-                       src/tuning/scenario.cpp)
+                       src/tuning/scenario.cpp src/tuning/caching_evaluator.cpp)
 target_link_libraries(rrr_tuning PUBLIC rrr_sim NLopt::nlopt Threads::Threads)
+# The MPI backend of the tuning's evaluator, when MPI is there (Debian: libopenmpi-dev).
+find_package(MPI COMPONENTS CXX QUIET)
+option(RRR_MPI "Build the MPI evaluator when MPI is found" ON)
+if(MPI_CXX_FOUND AND RRR_MPI)
+  target_sources(rrr_tuning PRIVATE src/tuning/mpi_evaluator.cpp)
+  target_link_libraries(rrr_tuning PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(rrr_tuning PUBLIC RRR_HAVE_MPI)
+  message(STATUS "rrr-sim: MPI found, building the MPI evaluator")
+endif()
 
 add_library(rrr_io src/io/config.cpp src/io/config_writer.cpp src/io/factory.cpp
                    src/io/csv.cpp src/io/results.cpp src/io/fis_export.cpp src/io/runner.cpp src/io/tuner.cpp

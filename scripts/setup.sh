@@ -9,7 +9,8 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake pkg-config libeigen3-dev libsundials-dev libnlopt-dev
           libnlopt-cxx-dev libyaml-cpp-dev libcli11-dev catch2 libbenchmark-dev)
 if [[ "${1:-}" == "--test" ]]; then
-  packages+=(octave octave-fuzzy-logic-toolkit fuzzylite python3-matplotlib python3-numpy)
+  packages+=(octave octave-fuzzy-logic-toolkit fuzzylite python3-matplotlib python3-numpy
+            libopenmpi-dev openmpi-bin)
 fi
 
 missing=()

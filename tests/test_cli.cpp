@@ -251,3 +251,31 @@ TEST_CASE("The exported .fll reproduces rrr-sim's surface in fuzzylite", "[cli][
     CHECK(n == 21 * 21);
   }
 }
+
+TEST_CASE("mpirun with 2 and 3 ranks tunes exactly as the threaded run", "[cli][mpi]") {
+#ifndef RRR_HAVE_MPI
+  WARN("built without MPI: the MPI backend is not checked (scripts/setup.sh --test installs it)");
+#else
+  if (!have("mpirun")) {
+    WARN("mpirun not installed: the MPI backend is not checked");
+    return;
+  }
+  const std::string args =
+      " tune -q --set trajectory.duration=0.6 --set simulation.output_dt=2e-3 --population 16"
+      " --generations 4 --threads 1 -o ";
+  const std::string threaded = tmp("mpi-threaded");
+  REQUIRE(rrr_sim(args + threaded).status == 0);
+  // As root, Open MPI wants to be told; LeakSanitizer would report Open MPI's own allocations.
+  const std::string mpirun =
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ASAN_OPTIONS=detect_leaks=0 "
+      "mpirun --oversubscribe -np ";
+  for (int ranks : {2, 3}) {
+    const std::string dir = tmp("mpi-" + std::to_string(ranks));
+    const Outcome o = sh(mpirun + std::to_string(ranks) + " " + RRR_SIM_BINARY + args + dir);
+    INFO(o.err);
+    REQUIRE(o.status == 0);
+    CHECK(slurp(dir + "/tuned.yaml") == slurp(threaded + "/tuned.yaml"));
+    CHECK(slurp(dir + "/history.csv") == slurp(threaded + "/history.csv"));
+  }
+#endif
+}

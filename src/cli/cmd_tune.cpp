@@ -55,6 +55,7 @@ void setup_tune(CLI::App& app, Action& action) {
       t.progress = !opt->quiet && ::isatty(STDERR_FILENO);
       t.stop = &interrupt_flag();
       const TuneOutcome out = tune(config, t);
+      if (out.worker) return 0;
       std::cout << out.table << std::flush;
       if (!opt->quiet)
         std::fprintf(stderr, "%d generations, %ld evaluations (%ld simulated), %.1f s; wrote %s\n",

@@ -4,6 +4,9 @@
 
 #include "commands.hpp"
 #include "rrr/io/results.hpp"
+#ifdef RRR_HAVE_MPI
+#include "rrr/tuning/mpi_evaluator.hpp"
+#endif
 
 namespace rrr::cli {
 Config load(const std::string& path, const std::vector<std::string>& overrides) {
@@ -13,6 +16,9 @@ Config load(const std::string& path, const std::vector<std::string>& overrides) 
 
 int main(int argc, char** argv) {
   using namespace rrr;
+#ifdef RRR_HAVE_MPI
+  mpi_start(argc, argv);  // only under mpirun or srun
+#endif
   CLI::App app{"rrr-sim: a planar 3-RRR parallel manipulator, its dynamics and its PD and fuzzy "
                "PD controllers"};
   app.set_version_flag("--version", std::string("rrr-sim ") + RRR_VERSION);
@@ -37,6 +43,10 @@ int main(int argc, char** argv) {
     app.exit(e);
     return 2;
   }
+#ifdef RRR_HAVE_MPI
+  // Under mpirun only `tune` spreads its work; other commands run on rank 0 alone.
+  if (mpi_rank() > 0 && !app.got_subcommand("tune")) return 0;
+#endif
   try {
     return action();
   } catch (const ConfigError& e) {

@@ -12,7 +12,11 @@
 #include "rrr/tuning/breakpoint_problem.hpp"
 #include "rrr/tuning/level1.hpp"
 #include "rrr/tuning/nlopt_search.hpp"
+#include "rrr/tuning/caching_evaluator.hpp"
 #include "rrr/tuning/threaded_evaluator.hpp"
+#ifdef RRR_HAVE_MPI
+#include "rrr/tuning/mpi_evaluator.hpp"
+#endif
 
 namespace rrr {
 
@@ -115,7 +119,6 @@ TuneOutcome tune(const Config& config, const TuneOptions& opt) {
                        "' is not a fuzzy_pd controller of this config"});
   if (opt.resume && tc.algorithm != "ga")
     throw ConfigError({"--resume: only the ga keeps a checkpoint (algorithm is " + tc.algorithm + ")"});
-  prepare_output_dir(opt.dir);
 
   const auto trajectory = make_trajectory(config.trajectory);
   // Level 1: the PD run with the fuzzy controller's kp, kd.
@@ -140,13 +143,28 @@ TuneOutcome tune(const Config& config, const TuneOptions& opt) {
                    fuzzy_pd_law(scaling, e, r, fuzzy->inference, defuzz, fuzzy->torque_limit));
   };
 
-  ThreadedEvaluator evaluator([&](const ga::Genes& x) { return problem.evaluate(x); }, tc.threads);
+  TuneOutcome out;
+  const ThreadedEvaluator::Function f = [&](const ga::Genes& x) { return problem.evaluate(x); };
+  std::unique_ptr<ga::Evaluator> backend;
+#ifdef RRR_HAVE_MPI
+  if (mpi_size() > 1) {
+    auto mpi = std::make_unique<MpiEvaluator>(f, tc.threads);
+    if (mpi_rank() != 0) {  // every rank did level 1 alike; the others now only evaluate
+      mpi->serve();
+      out.worker = true;
+      return out;
+    }
+    backend = std::move(mpi);
+  }
+#endif
+  if (!backend) backend = std::make_unique<ThreadedEvaluator>(f, tc.threads);
+  CachingEvaluator evaluator(*backend);
+  prepare_output_dir(opt.dir);
   const ga::Problem space = problem.search_space(tc.algorithm == "ga" ? tc.bits : 0);
   const std::string print = fingerprint(config);
   const std::string checkpoint = opt.dir + "/checkpoint.txt";
   std::string history;
   ga::Individual best;
-  TuneOutcome out;
 
   // tuned.yaml: the config with the level-1 scaling and these breakpoints.
   auto write_tuned = [&](const ga::Genes& x) {

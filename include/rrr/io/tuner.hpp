@@ -18,6 +18,7 @@ struct TuneOptions {
 };
 
 struct TuneOutcome {
+  bool worker = false;  ///< an MPI rank other than 0: it evaluated, rank 0 reports
   bool interrupted = false;
   int generations = 0;
   long evaluations = 0;   ///< candidates evaluated

@@ -1,0 +1,27 @@
+// Remembers earlier evaluations (genes on a grid repeat often in a GA) and hands only the new,
+// distinct candidates of a batch to the evaluator it wraps (threads or MPI).
+#pragma once
+
+#include <map>
+
+#include "rrr/tuning/ga.hpp"
+
+namespace rrr {
+
+class CachingEvaluator final : public ga::Evaluator {
+ public:
+  explicit CachingEvaluator(ga::Evaluator& inner) : inner_(inner) {}
+  std::vector<ga::Evaluation> evaluate(const std::vector<ga::Genes>& candidates) override;
+  /// Candidates actually evaluated (cache misses).
+  long computed() const { return computed_; }
+
+ private:
+  /// Memory stays flat however long the run: a full cache starts again (results do not
+  /// change, only repeats are evaluated again). ~15 MB.
+  static constexpr size_t kCacheLimit = 100000;
+  ga::Evaluator& inner_;
+  std::map<ga::Genes, ga::Evaluation> cache_;
+  long computed_ = 0;
+};
+
+}  // namespace rrr

@@ -1,0 +1,34 @@
+// The MPI backend of the "evaluate these candidates" interface: rank 0 owns the GA, the files
+// and the checkpoint; it hands chunks of candidates to the other ranks as they become free
+// (dynamic scheduling) and evaluates chunks itself in between; every rank evaluates its chunk
+// on its own threads. Results depend on the genes only, so any number of ranks and threads
+// gives the same run. Built when CMake finds MPI (RRR_HAVE_MPI).
+#pragma once
+
+#include "rrr/tuning/threaded_evaluator.hpp"
+
+namespace rrr {
+
+/// Initialises MPI if this process was started by a launcher (mpirun, srun); false
+/// otherwise, so that a plain rrr-sim pays nothing. MPI is finalised at exit.
+bool mpi_start(int& argc, char**& argv);
+/// This process's rank and the number of ranks (0 and 1 without MPI).
+int mpi_rank();
+int mpi_size();
+
+class MpiEvaluator final : public ga::Evaluator {
+ public:
+  /// Every rank constructs it with the same function and threads per rank (0 = all cores).
+  MpiEvaluator(ThreadedEvaluator::Function f, int threads);
+  /// On rank 0: tells the other ranks to stop serving.
+  ~MpiEvaluator() override;
+  /// Rank 0 only.
+  std::vector<ga::Evaluation> evaluate(const std::vector<ga::Genes>& candidates) override;
+  /// Ranks > 0: evaluate chunks until rank 0 says stop.
+  void serve();
+
+ private:
+  ThreadedEvaluator local_;
+};
+
+}  // namespace rrr
