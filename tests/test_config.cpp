@@ -1,3 +1,4 @@
+#include <filesystem>
 #include <fstream>
 
 #include "rrr/io/config.hpp"
@@ -125,4 +126,12 @@ TEST_CASE("CSV trajectories and torques are read relative to the config", "[conf
   CHECK(errors_of("trajectory: {type: csv, file: " + std::string(TEST_TMP_DIR) + "/nan.csv}\n")
             .front()
             .find("nan.csv:2: 'nan' is not a finite number") != std::string::npos);
+}
+
+TEST_CASE("Every shipped config loads", "[config]") {
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(RRR_SOURCE_DIR) + "/configs")) {
+    INFO(entry.path());
+    const Config c = load_config_file(entry.path().string(), {});
+    CHECK(!c.controllers.empty());
+  }
 }

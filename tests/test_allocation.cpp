@@ -1,0 +1,84 @@
+// The hot path allocates nothing: a replaced global operator new counts the allocations made
+// while the right-hand side, the controllers and a whole simulation run.
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include "rrr/io/config.hpp"
+#include "rrr/io/factory.hpp"
+#include "rrr/model/dynamics.hpp"
+#include "rrr/sim/right_hand_side.hpp"
+#include "support.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace rrr;
+
+namespace {
+/// Deletes what it is given, out of the optimiser's sight.
+void benchmark_sink(std::vector<int>* v) {
+  static std::vector<int>* volatile keep = nullptr;
+  keep = v;
+  delete keep;
+}
+
+/// Allocations made by f.
+template <typename F>
+long allocations_of(F&& f) {
+  const long before = g_allocations;
+  f();
+  return g_allocations - before;
+}
+}  // namespace
+
+TEST_CASE("The right-hand side and the controllers allocate nothing", "[allocation]") {
+  // The counter sees allocations (else this test could not fail).
+  REQUIRE(allocations_of([] { benchmark_sink(new std::vector<int>(10)); }) == 2);
+  const Config c = load_default_config({});
+  const auto trajectory = make_trajectory(c.trajectory);
+  for (const ControllerConfig& k : c.controllers) {
+    const ControlLaw law = make_control_law(k);
+    const InitialState x0 = rest_at_start(c.manipulator, *trajectory);
+    RightHandSide f(c.manipulator, c.manipulator, *trajectory, law, x0.p);
+    double y[6] = {x0.q(0), x0.q(1), x0.q(2), 0.01, -0.02, 0.015}, ydot[6];
+    const long n = allocations_of([&] {
+      for (int i = 0; i < 1000; ++i) {
+        REQUIRE(f.evaluate(0.3 + 1e-4 * i, y, ydot) == 0);
+        y[0] += 1e-6;
+      }
+    });
+    INFO(k.name);
+    CHECK(n == 0);
+  }
+}
+
+TEST_CASE("A simulation's allocations do not grow with its length", "[allocation]") {
+  // Set-up (SUNDIALS' memory, the integrator) allocates; the steps must not. Without kept
+  // samples, a run 4 times longer makes exactly as many allocations.
+  for (const char* integrator : {"rkf45", "cvode-bdf", "rk4"}) {
+    auto count = [&](double duration) {
+      Config c = load_default_config({"trajectory.duration=" + std::to_string(duration),
+                                      std::string("simulation.integrator=") + integrator});
+      c.simulation.keep_samples = false;
+      const auto trajectory = make_trajectory(c.trajectory);
+      const ControlLaw law = make_control_law(c.controllers[1]);
+      return allocations_of([&] {
+        const SimulationResult r = simulate(c.manipulator, *trajectory, law, c.simulation);
+        REQUIRE(r.complete);
+      });
+    };
+    INFO(integrator);
+    CHECK(count(0.5) == count(2.0));
+  }
+}
