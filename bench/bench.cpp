@@ -86,12 +86,12 @@ void BM_RightHandSide(benchmark::State& s) {
 }
 BENCHMARK(BM_RightHandSide)->ArgName("fuzzy")->Arg(0)->Arg(1);
 
-/// The paper's 2 s case for one controller and integrator.
-void simulate_case(benchmark::State& s, const std::string& type, IntegratorKind kind) {
+/// The paper's 2 s trajectory with one controller and integrator.
+void simulate_case(benchmark::State& s, const ControllerConfig& k, IntegratorKind kind) {
   Config c = paper();
   c.simulation.integrator = kind;
   const auto trajectory = make_trajectory(c.trajectory);
-  const ControlLaw law = make_control_law(controller(type));
+  const ControlLaw law = make_control_law(k);
   long evals = 0;
   for (auto _ : s) {
     const SimulationResult r = simulate(c.manipulator, *trajectory, law, c.simulation);
@@ -103,30 +103,22 @@ void simulate_case(benchmark::State& s, const std::string& type, IntegratorKind 
 
 void BM_OpenLoop(benchmark::State& s, IntegratorKind kind) {
   // The 2 s open-loop run of the physics core: sine torques from rest at the start pose.
-  Config c = paper();
-  c.simulation.integrator = kind;
   ControllerConfig ol;
   ol.type = "open_loop";
   ol.torque.amplitude = Vec3(0.05, 0.04, 0.06);
   ol.torque.frequency = Vec3(1.0, 1.5, 0.7);
   ol.torque.phase = Vec3(0.0, 1.0, 2.0);
-  const auto trajectory = make_trajectory(c.trajectory);
-  const ControlLaw law = make_control_law(ol);
-  long evals = 0;
-  for (auto _ : s) {
-    const SimulationResult r = simulate(c.manipulator, *trajectory, law, c.simulation);
-    if (!r.complete) s.SkipWithError(r.status.c_str());
-    evals = r.rhs_evals;
-  }
-  s.counters["rhs_evals"] = double(evals);
+  simulate_case(s, ol, kind);
 }
-void BM_PaperPd(benchmark::State& s, IntegratorKind kind) { simulate_case(s, "pd", kind); }
+void BM_PaperPd(benchmark::State& s, IntegratorKind kind) {
+  simulate_case(s, controller("pd"), kind);
+}
 void BM_PaperFuzzyPd(benchmark::State& s, IntegratorKind kind) {
-  simulate_case(s, "fuzzy_pd", kind);
+  simulate_case(s, controller("fuzzy_pd"), kind);
 }
 
-#define RRR_PER_INTEGRATOR(f)                                                               \
-  BENCHMARK_CAPTURE(f, rkf45, IntegratorKind::Rkf45)->Unit(benchmark::kMillisecond);           \
+#define RRR_PER_INTEGRATOR(f)                                                                   \
+  BENCHMARK_CAPTURE(f, rkf45, IntegratorKind::Rkf45)->Unit(benchmark::kMillisecond);            \
   BENCHMARK_CAPTURE(f, cvode_adams, IntegratorKind::CvodeAdams)->Unit(benchmark::kMillisecond); \
   BENCHMARK_CAPTURE(f, cvode_bdf, IntegratorKind::CvodeBdf)->Unit(benchmark::kMillisecond);     \
   BENCHMARK_CAPTURE(f, rk4, IntegratorKind::Rk4)->Unit(benchmark::kMillisecond)

@@ -2,8 +2,8 @@
 // differences and named tolerances (each with its reason).
 #pragma once
 
-#include <catch2/catch.hpp>
 #include <Eigen/LU>
+#include <catch2/catch.hpp>
 #include <random>
 #include <sstream>
 
@@ -33,7 +33,9 @@ double fd_tolerance(const Eigen::MatrixBase<A>& expected) {
 }
 
 /// The symmetric 3-RRR of model.md section 7 (the paper's case).
-inline Manipulator paper_manipulator() { return Manipulator{}; }
+inline Manipulator paper_manipulator() {
+  return Manipulator{};
+}
 
 /// Random poses reachable in the given working modes and clear of both singularities.
 inline std::vector<Pose> random_reachable_poses(const Manipulator& m, int count, unsigned seed,
@@ -53,7 +55,9 @@ inline std::vector<Pose> random_reachable_poses(const Manipulator& m, int count,
 }
 
 /// Angle difference modulo 2 pi.
-inline double angle_gap(double a, double b) { return std::abs(wrap_angle(a - b)); }
+inline double angle_gap(double a, double b) {
+  return std::abs(wrap_angle(a - b));
+}
 
 /// Compares Eigen objects entry by entry and prints the worst one.
 template <typename A, typename B>
@@ -64,19 +68,19 @@ bool near(const Eigen::MatrixBase<A>& actual, const Eigen::MatrixBase<B>& expect
   if (worst <= tol) return true;
   if (why) {
     std::ostringstream s;
-    s << "entry (" << r << "," << c << "): expected " << expected(r, c) << ", got "
-      << actual(r, c) << ", difference " << worst << " > " << tol;
+    s << "entry (" << r << "," << c << "): expected " << expected(r, c) << ", got " << actual(r, c)
+      << ", difference " << worst << " > " << tol;
     *why = s.str();
   }
   return false;
 }
 
-#define REQUIRE_NEAR(actual, expected, tol)                  \
-  do {                                                       \
-    std::string why_;                                        \
+#define REQUIRE_NEAR(actual, expected, tol)                         \
+  do {                                                              \
+    std::string why_;                                               \
     const bool ok_ = rrr::test::near(actual, expected, tol, &why_); \
-    INFO(why_);                                              \
-    REQUIRE(ok_);                                            \
+    INFO(why_);                                                     \
+    REQUIRE(ok_);                                                   \
   } while (0)
 
 /// A control law that applies the same open-loop torques on every axis.

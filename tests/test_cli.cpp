@@ -36,11 +36,17 @@ Outcome sh(const std::string& command) {
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
 }
 
-Outcome rrr_sim(const std::string& args) { return sh(std::string(RRR_SIM_BINARY) + " " + args); }
+Outcome rrr_sim(const std::string& args) {
+  return sh(std::string(RRR_SIM_BINARY) + " " + args);
+}
 
-bool have(const std::string& tool) { return sh("command -v " + tool).status == 0; }
+bool have(const std::string& tool) {
+  return sh("command -v " + tool).status == 0;
+}
 
-std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
+std::string first_line(const std::string& s) {
+  return s.substr(0, s.find('\n'));
+}
 
 }  // namespace
 
@@ -90,8 +96,9 @@ TEST_CASE("A bad config exits 2 with one line per fault and writes nothing", "[c
   std::ofstream(cfg) << "manipulator:\n  l1: 0.4\n  l2: -3\nsimulation:\n  integrater: rk4\n";
   o = rrr_sim("run " + cfg + " -o " + dir);
   CHECK(o.status == 2);
-  CHECK(o.err == "error: " + cfg + ":3:7: manipulator.l2 must be > 0 (got -3)\nerror: " + cfg +
-                     ":5:3: simulation.integrater is not a known key (did you mean 'integrator'?)\n");
+  CHECK(o.err ==
+        "error: " + cfg + ":3:7: manipulator.l2 must be > 0 (got -3)\nerror: " + cfg +
+            ":5:3: simulation.integrater is not a known key (did you mean 'integrator'?)\n");
   CHECK_FALSE(fs::exists(dir));
 
   CHECK(rrr_sim("run /nonexistent.yaml").status == 2);
@@ -125,9 +132,9 @@ TEST_CASE("A run interrupted by SIGINT keeps complete files, marked incomplete",
   const std::string dir = tmp("interrupted");
   fs::remove_all(dir);
   // 2000 s of simulated time takes seconds: the signal arrives mid-run.
-  const Outcome o = sh("timeout --preserve-status -s INT 0.4 " + std::string(RRR_SIM_BINARY) +
-                       " run -o " + dir +
-                       " --set trajectory.duration=2000 --set simulation.output_dt=0.1");
+  const Outcome o =
+      sh("timeout --preserve-status -s INT 0.4 " + std::string(RRR_SIM_BINARY) + " run -o " + dir +
+         " --set trajectory.duration=2000 --set simulation.output_dt=0.1");
   CHECK(o.status == 1);
   const auto t = rrr::read_csv(dir + "/pd/trajectory.csv");  // complete rows, or it throws
   CHECK(t.rows.size() > 1);
@@ -200,11 +207,18 @@ TEST_CASE("The exported .fis reproduces rrr-sim's surface in Octave's fuzzy-logi
     const std::string cfg = tmp("fis-run");
     REQUIRE(rrr_sim("run -q -o " + cfg + " --set trajectory.duration=0.01" + set).status == 0);
     REQUIRE(rrr_sim("fis export " + cfg + "/config.yaml --format fis -o " + fis).status == 0);
-    REQUIRE(rrr_sim("fis eval " + cfg + "/config.yaml --grid 11 --centroid octave --samples 101 -o " + grid).status == 0);
-    const Outcome o = sh("octave --no-gui --quiet --eval \"pkg load fuzzy-logic-toolkit; "
-                         "fis = readfis('" + fis + "'); d = dlmread('" + grid + "', ',', 1, 0); "
-                         "u = evalfis(d(:, 1:2), fis, 101); fid = fopen('" + out + "', 'w'); "
-                         "fprintf(fid, '%.17g\\n', u); fclose(fid);\"");
+    REQUIRE(rrr_sim("fis eval " + cfg +
+                    "/config.yaml --grid 11 --centroid octave --samples 101 -o " + grid)
+                .status == 0);
+    const Outcome o =
+        sh("octave --no-gui --quiet --eval \"pkg load fuzzy-logic-toolkit; "
+           "fis = readfis('" +
+           fis + "'); d = dlmread('" + grid +
+           "', ',', 1, 0); "
+           "u = evalfis(d(:, 1:2), fis, 101); fid = fopen('" +
+           out +
+           "', 'w'); "
+           "fprintf(fid, '%.17g\\n', u); fclose(fid);\"");
     INFO(o.err);
     REQUIRE(fs::exists(out));
     const auto ours = rrr::read_csv(grid);
@@ -229,14 +243,18 @@ TEST_CASE("The exported .fll reproduces rrr-sim's surface in fuzzylite", "[cli][
                       out = tmp("out.fld"), cfg = tmp("fll-run");
     REQUIRE(rrr_sim("run -q -o " + cfg + " --set trajectory.duration=0.01" + set).status == 0);
     REQUIRE(rrr_sim("fis export " + cfg + "/config.yaml --format fll -o " + fll).status == 0);
-    REQUIRE(rrr_sim("fis eval " + cfg + "/config.yaml --grid 21 --centroid fuzzylite --samples 100 -o " + grid).status == 0);
+    REQUIRE(rrr_sim("fis eval " + cfg +
+                    "/config.yaml --grid 21 --centroid fuzzylite --samples 100 -o " + grid)
+                .status == 0);
     const auto ours = rrr::read_csv(grid);
     {
       std::ofstream f(in);
       f << "e_hat de_hat\n";
-      for (const auto& row : ours.rows) f << rrr::format_number(row[0]) << " " << rrr::format_number(row[1]) << "\n";
+      for (const auto& row : ours.rows)
+        f << rrr::format_number(row[0]) << " " << rrr::format_number(row[1]) << "\n";
     }
-    const Outcome o = sh("fuzzylite -i " + fll + " -of fld -d " + in + " -o " + out + " -decimals 15");
+    const Outcome o =
+        sh("fuzzylite -i " + fll + " -of fld -d " + in + " -o " + out + " -decimals 15");
     INFO(o.err);
     REQUIRE(o.status == 0);
     std::ifstream theirs(out);

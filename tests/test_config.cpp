@@ -1,8 +1,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "rrr/io/config.hpp"
 #include "config_faults.hpp"
+#include "rrr/io/config.hpp"
 #include "support.hpp"
 
 using namespace rrr;
@@ -49,9 +49,9 @@ TEST_CASE("Every fault of a file is reported together", "[config]") {
 }
 
 TEST_CASE("Overrides by dotted path (--set) are validated like the file", "[config]") {
-  const Config c = load_default_config({"trajectory.duration=3", "controllers.0.kp=12",
-                                        "simulation.integrator=cvode-bdf",
-                                        "manipulator.gravity=[0, -9.81]"});
+  const Config c =
+      load_default_config({"trajectory.duration=3", "controllers.0.kp=12",
+                           "simulation.integrator=cvode-bdf", "manipulator.gravity=[0, -9.81]"});
   CHECK(c.trajectory.duration == 3.0);
   CHECK(c.controllers[0].kp == 12.0);
   CHECK(c.simulation.integrator == IntegratorKind::CvodeBdf);
@@ -65,19 +65,21 @@ TEST_CASE("Overrides by dotted path (--set) are validated like the file", "[conf
     }
     return std::string();
   };
-  CHECK(first_error({"manipulator.l1=-2"}) == "--set manipulator.l1=-2: manipulator.l1 must be > 0 (got -2)");
-  CHECK(first_error({"controllers.5.kp=1"}).find("'5' is not an index of the 2-element list") != std::string::npos);
+  CHECK(first_error({"manipulator.l1=-2"}) ==
+        "--set manipulator.l1=-2: manipulator.l1 must be > 0 (got -2)");
+  CHECK(first_error({"controllers.5.kp=1"}).find("'5' is not an index of the 2-element list") !=
+        std::string::npos);
   CHECK(first_error({"simulation.rtoll=1"}).find("(did you mean 'rtol'?)") != std::string::npos);
   CHECK(first_error({"novalue"}) == "--set novalue: expected KEY=VALUE");
 }
 
 TEST_CASE("The resolved config reloads to the same config", "[config]") {
-  Config a = load_default_config({"controllers.1.breakpoints.error=[0.1, 0.7]",
-                                  "tuning.scenarios=[{name: s1, payload: {mass: 0.1}, "
-                                  "trajectory: {type: line, from: [0.5, 0.3, 0], to: [0.52, 0.3, 0]}}]",
-                                  "tuning.monte_carlo={count: 2, length_error: 0.01}",
-                                  "manipulator.working_modes=[1, -1, 1]",
-                                  "trajectory.center=[0.5, 0.3]"});
+  Config a =
+      load_default_config({"controllers.1.breakpoints.error=[0.1, 0.7]",
+                           "tuning.scenarios=[{name: s1, payload: {mass: 0.1}, "
+                           "trajectory: {type: line, from: [0.5, 0.3, 0], to: [0.52, 0.3, 0]}}]",
+                           "tuning.monte_carlo={count: 2, length_error: 0.01}",
+                           "manipulator.working_modes=[1, -1, 1]", "trajectory.center=[0.5, 0.3]"});
   const std::string yaml = resolved_config_yaml(a);
   const Config b = parse_config(yaml, "resolved", ".", {});
   REQUIRE(resolved_config_yaml(b) == yaml);
@@ -118,8 +120,7 @@ TEST_CASE("CSV trajectories and torques are read relative to the config", "[conf
     CHECK(e.errors().front().rfind(bad + ":1:31: trajectory.file", 0) == 0);
   }
   write_temp("unsorted.csv", "t,x,y,phi\n0,0.5,0.29,0\n0.5,0.5,0.29,0\n0.5,0.5,0.29,0\n");
-  CHECK(errors_of("trajectory: {type: csv, file: " + std::string(TEST_TMP_DIR) +
-                  "/unsorted.csv}\n")
+  CHECK(errors_of("trajectory: {type: csv, file: " + std::string(TEST_TMP_DIR) + "/unsorted.csv}\n")
             .front()
             .find("times must increase strictly (row 3") != std::string::npos);
   write_temp("nan.csv", "t,x,y,phi\n0,0.5,nan,0\n");
@@ -129,7 +130,8 @@ TEST_CASE("CSV trajectories and torques are read relative to the config", "[conf
 }
 
 TEST_CASE("Every shipped config loads", "[config]") {
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(RRR_SOURCE_DIR) + "/configs")) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(RRR_SOURCE_DIR) + "/configs")) {
     INFO(entry.path());
     const Config c = load_config_file(entry.path().string(), {});
     CHECK(!c.controllers.empty());

@@ -43,16 +43,18 @@ TEST_CASE("Level 1 reproduces the paper's Table 2", "[control]") {
 
 TEST_CASE("Trajectory derivatives match finite differences", "[control]") {
   const LineTrajectory line(1.5, Pose(0.45, 0.25, -0.1), Pose(0.55, 0.35, 0.2));
-  const WaypointTrajectory way(2.0, {0.0, 0.7, 1.5},
-                               {Pose(0.5, 0.29, 0.0), Pose(0.55, 0.3, 0.1), Pose(0.48, 0.27, -0.1)});
+  const WaypointTrajectory way(
+      2.0, {0.0, 0.7, 1.5}, {Pose(0.5, 0.29, 0.0), Pose(0.55, 0.3, 0.1), Pose(0.48, 0.27, -0.1)});
   std::vector<double> t;
   std::vector<Pose> p;
   for (int k = 0; k <= 8; ++k) {
     t.push_back(0.25 * k);
-    p.emplace_back(0.5 + 0.05 * std::sin(k), 0.29 + 0.04 * std::cos(1.3 * k), 0.1 * std::sin(0.7 * k));
+    p.emplace_back(0.5 + 0.05 * std::sin(k), 0.29 + 0.04 * std::cos(1.3 * k),
+                   0.1 * std::sin(0.7 * k));
   }
   const SplineTrajectory spline(2.0, t, p);
-  for (const Trajectory* traj : std::vector<const Trajectory*>{&kPaperCircle, &line, &way, &spline}) {
+  for (const Trajectory* traj :
+       std::vector<const Trajectory*>{&kPaperCircle, &line, &way, &spline}) {
     for (double t0 : {0.13, 0.61, 0.91, 1.37}) {  // away from the knots, where d3p jumps
       const PoseSample s = traj->at(t0);
       const Pose dp = directional_derivative([&](double h) { return traj->at(t0 + h).p; });
@@ -95,7 +97,8 @@ TEST_CASE("The linear-like FLC tracks like its PD while nothing saturates", "[co
   // inputs strictly inside the universe, as the comparison requires.
   const FuzzyScaling sc = level1_scaling(kp, kd, 1.25 * pd.metrics.e_max);
   const Breakpoints uniform{1.0 / 3.0, 2.0 / 3.0};
-  const SimulationResult fl = simulate(m, kPaperCircle, fuzzy_law(sc, uniform, uniform, Inference::ProductSum), s);
+  const SimulationResult fl =
+      simulate(m, kPaperCircle, fuzzy_law(sc, uniform, uniform, Inference::ProductSum), s);
   REQUIRE(fl.complete);
   for (const Sample& x : fl.samples)
     for (const FuzzyTrace& f : x.control.fuzzy) {

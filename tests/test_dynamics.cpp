@@ -54,14 +54,13 @@ TEST_CASE("The twist map matches finite differences of the bodies' positions", "
       v(6 + i) = N.distal_angular[i] * dq;
     }
     v.segment<3>(9) = N.K * dq;
-    const auto fd = directional_derivative(
-        [&](double s) { return body_coordinates(m, at(m, q + s * dq, p)); });
+    const auto fd =
+        directional_derivative([&](double s) { return body_coordinates(m, at(m, q + s * dq, p)); });
     REQUIRE_NEAR(v, fd, fd_tolerance(fd));
   }
 }
 
-TEST_CASE("M is symmetric positive definite and T = dq' M dq / 2 from the bodies",
-          "[dynamics]") {
+TEST_CASE("M is symmetric positive definite and T = dq' M dq / 2 from the bodies", "[dynamics]") {
   const Manipulator m = loaded_manipulator();
   for (const Pose& p : random_reachable_poses(m, 40, 22)) {
     const Vec3 q = inverse_kinematics(m, p).q;
@@ -101,8 +100,7 @@ TEST_CASE("C dq and G satisfy Lagrange's equations by finite differences", "[dyn
   }
 }
 
-TEST_CASE("Inverse dynamics of the direct dynamics' ddq returns the applied tau",
-          "[dynamics]") {
+TEST_CASE("Inverse dynamics of the direct dynamics' ddq returns the applied tau", "[dynamics]") {
   const Manipulator m = loaded_manipulator();
   for (const Pose& p : random_reachable_poses(m, 50, 24)) {
     const Vec3 q = inverse_kinematics(m, p).q;

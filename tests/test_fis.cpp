@@ -73,8 +73,7 @@ TEST_CASE("Min-max with uniform breakpoints stays near (e + de) / 2 and gives 17
   REQUIRE(f.evaluate(0.0, 0.0) == Approx(0.0).margin(1e-15));
 }
 
-TEST_CASE("The exact min-max centroid agrees with a 10^6-point midpoint rule to 1e-9",
-          "[fis]") {
+TEST_CASE("The exact min-max centroid agrees with a 10^6-point midpoint rule to 1e-9", "[fis]") {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> x(-1.0, 1.0), s(0.02, 0.98);
   for (int k = 0; k < 10; ++k) {  // 49 rules x 10^6 points each: keep the count small

@@ -63,8 +63,7 @@ TEST_CASE("GA finds the global minimum of Rastrigin's function in 2-D", "[ga]") 
   CHECK(best.e.objective < 1e-3);  // the next local minima lie at f ~ 1
 }
 
-TEST_CASE("GA keeps linear constraints and meets a nonlinear one through the penalty",
-          "[ga]") {
+TEST_CASE("GA keeps linear constraints and meets a nonlinear one through the penalty", "[ga]") {
   // Minimise -(x + y) on [0, 1]^2 with y - x <= 0.2 (linear) and x^2 + y^2 <= 1 (nonlinear):
   // the optimum is on the circle at x = y = 1 / sqrt(2), -(x + y) = -sqrt(2).
   Problem p = box(2, 0.0, 1.0);

@@ -26,8 +26,7 @@ TEST_CASE("IK then Newton FK returns the pose in every working mode", "[kinemati
   }
 }
 
-TEST_CASE("All-modes FK contains the IK pose and every solution closes the loops",
-          "[kinematics]") {
+TEST_CASE("All-modes FK contains the IK pose and every solution closes the loops", "[kinematics]") {
   for (int mode = 0; mode < 8; ++mode) {
     Manipulator m = paper_manipulator();
     for (int i = 0; i < 3; ++i) m.working_modes[i] = (mode >> i) & 1 ? -1 : 1;
@@ -39,7 +38,8 @@ TEST_CASE("All-modes FK contains the IK pose and every solution closes the loops
       bool found = false;
       for (const Pose& s : all) {
         REQUIRE(closure_residual(m, q, s).cwiseAbs().maxCoeff() < kClosureTolerance);
-        found = found || ((s.head<2>() - p.head<2>()).norm() < 1e-9 && angle_gap(s(2), p(2)) < 1e-9);
+        found =
+            found || ((s.head<2>() - p.head<2>()).norm() < 1e-9 && angle_gap(s(2), p(2)) < 1e-9);
       }
       INFO("pose " << p.transpose() << ", " << all.size() << " solutions");
       REQUIRE(found);
@@ -58,7 +58,8 @@ TEST_CASE("All-modes FK finds six assembly modes where six exist", "[kinematics]
     const Vec3 q(a(rng), a(rng), a(rng));
     const auto all = forward_kinematics_all(m, q);
     REQUIRE(all.size() <= 6);
-    for (const Pose& s : all) REQUIRE(closure_residual(m, q, s).cwiseAbs().maxCoeff() < kClosureTolerance);
+    for (const Pose& s : all)
+      REQUIRE(closure_residual(m, q, s).cwiseAbs().maxCoeff() < kClosureTolerance);
     most = std::max(most, all.size());
   }
   REQUIRE(most >= 4);
@@ -74,8 +75,10 @@ TEST_CASE("J_x and J_q match finite differences of the closures", "[kinematics]"
     Mat3 dg_dp, dg_dq;
     for (int k = 0; k < 3; ++k) {
       const Vec3 e = Vec3::Unit(k);
-      dg_dp.col(k) = directional_derivative([&](double s) { return closure_residual(m, q, p + s * e); });
-      dg_dq.col(k) = directional_derivative([&](double s) { return closure_residual(m, q + s * e, p); });
+      dg_dp.col(k) =
+          directional_derivative([&](double s) { return closure_residual(m, q, p + s * e); });
+      dg_dq.col(k) =
+          directional_derivative([&](double s) { return closure_residual(m, q + s * e, p); });
     }
     REQUIRE_NEAR(jacobian_x(m, c), dg_dp, fd_tolerance(dg_dp));
     REQUIRE_NEAR(Mat3((-jacobian_q_diagonal(m, c)).asDiagonal()), dg_dq, fd_tolerance(dg_dq));
@@ -106,8 +109,7 @@ TEST_CASE("IK reports the leg that cannot reach", "[kinematics]") {
   REQUIRE(inverse_kinematics(m, Pose(0.5, 0.3, 0.0)).ok());
 }
 
-TEST_CASE("The default path keeps the singularity margins of model.md section 7",
-          "[kinematics]") {
+TEST_CASE("The default path keeps the singularity margins of model.md section 7", "[kinematics]") {
   const Manipulator m = paper_manipulator();
   const CircleTrajectory circle(2.0, Vec2(0.5, std::sqrt(3.0) / 6.0), 0.1, 0.0, 1.0, 0.0);
   const TrajectoryCheck check = check_trajectory(m, circle, 1e-3);
@@ -119,8 +121,7 @@ TEST_CASE("The default path keeps the singularity margins of model.md section 7"
   CHECK(q0(1) == Approx(3.64).margin(0.005));
 }
 
-TEST_CASE("A trajectory leaving the workspace is refused with its time and pose",
-          "[kinematics]") {
+TEST_CASE("A trajectory leaving the workspace is refused with its time and pose", "[kinematics]") {
   const Manipulator m = paper_manipulator();
   // Towards the workspace's edge the mechanism becomes singular before a leg is out of reach.
   const LineTrajectory line(1.0, Pose(0.5, 0.29, 0.0), Pose(1.5, 0.29, 0.0));
@@ -149,7 +150,8 @@ TEST_CASE("The workspace map agrees with IK reachability at random points", "[ki
   const Manipulator m = paper_manipulator();
   std::mt19937 rng(31);
   const std::array<double, 4> box = workspace_box(m, 0.2);
-  std::uniform_real_distribution<double> x(box[0] - 0.1, box[1] + 0.1), y(box[2] - 0.1, box[3] + 0.1);
+  std::uniform_real_distribution<double> x(box[0] - 0.1, box[1] + 0.1),
+      y(box[2] - 0.1, box[3] + 0.1);
   int reachable = 0;
   for (int k = 0; k < 2000; ++k) {
     const double px = x(rng), py = y(rng);

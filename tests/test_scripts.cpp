@@ -17,7 +17,8 @@ int sh(const std::string& command) {
 }
 
 std::string tmp(const std::string& name) {
-  const std::string d = std::string(TEST_TMP_DIR) + "/scripts-" + std::to_string(::getpid()) + "-" + name;
+  const std::string d =
+      std::string(TEST_TMP_DIR) + "/scripts-" + std::to_string(::getpid()) + "-" + name;
   fs::remove_all(d);
   return d;
 }
@@ -28,9 +29,12 @@ std::pair<unsigned, unsigned> png_size(const std::string& path) {
   unsigned char h[24] = {};
   in.read(reinterpret_cast<char*>(h), 24);
   const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (!in || !std::equal(sig, sig + 8, h) || std::string(reinterpret_cast<char*>(h + 12), 4) != "IHDR")
+  if (!in || !std::equal(sig, sig + 8, h) ||
+      std::string(reinterpret_cast<char*>(h + 12), 4) != "IHDR")
     return {0, 0};
-  auto be = [&](int o) { return unsigned(h[o]) << 24 | unsigned(h[o + 1]) << 16 | unsigned(h[o + 2]) << 8 | h[o + 3]; };
+  auto be = [&](int o) {
+    return unsigned(h[o]) << 24 | unsigned(h[o + 1]) << 16 | unsigned(h[o + 2]) << 8 | h[o + 3];
+  };
   return {be(16), be(20)};
 }
 
@@ -46,13 +50,14 @@ TEST_CASE("plot.py draws every figure of a run and a tune as PNG and SVG", "[scr
   }
   const std::string run = tmp("run"), tune = tmp("tune");
   REQUIRE(sh(kBin + " run -q -o " + run + " --set trajectory.duration=0.5") == 0);
-  REQUIRE(sh(kBin + " tune -q -o " + tune + " --set trajectory.duration=0.4 --population 8 --generations 3") == 0);
+  REQUIRE(sh(kBin + " tune -q -o " + tune +
+             " --set trajectory.duration=0.4 --population 8 --generations 3") == 0);
   REQUIRE(sh(kScripts + "/plot.py " + run + " --rrr-sim " + kBin + " > /dev/null") == 0);
   REQUIRE(sh(kScripts + "/plot.py " + tune + " --rrr-sim " + kBin + " > /dev/null") == 0);
   const std::vector<std::tuple<std::string, unsigned, unsigned>> figures = {
-      {run + "/plots/fig5_paths", 1210, 505},  {run + "/plots/fig6_torques", 990, 825},
-      {run + "/plots/manipulator", 715, 660},  {run + "/plots/fis_surface", 770, 605},
-      {run + "/plots/workspace", 1210, 528},   {tune + "/plots/convergence", 880, 495}};
+      {run + "/plots/fig5_paths", 1210, 505}, {run + "/plots/fig6_torques", 990, 825},
+      {run + "/plots/manipulator", 715, 660}, {run + "/plots/fis_surface", 770, 605},
+      {run + "/plots/workspace", 1210, 528},  {tune + "/plots/convergence", 880, 495}};
   for (const auto& [base, w, h] : figures) {
     INFO(base);
     CHECK(png_size(base + ".png") == std::make_pair(w, h));  // figsize x 110 dpi

@@ -61,9 +61,7 @@ TEST_CASE("Power balance: T + V changes by the work of tau - b_m dq", "[simulati
   INFO(r.status);
   REQUIRE(r.complete);
   double work = 0.0, scale = 0.0;
-  auto power = [&](const Sample& x) {
-    return (x.control.tau - m.motor_damping * x.dq).dot(x.dq);
-  };
+  auto power = [&](const Sample& x) { return (x.control.tau - m.motor_damping * x.dq).dot(x.dq); };
   const Sample& first = r.samples.front();
   for (size_t k = 1; k < r.samples.size(); ++k) {
     const Sample &a = r.samples[k - 1], &b = r.samples[k];
@@ -81,8 +79,8 @@ TEST_CASE("All integrators agree on an open-loop run", "[simulation]") {
   Manipulator m;
   m.motor_damping = 0.01;
   const LineTrajectory hold = hold_at_centre(2.0);
-  const ControlLaw sine = sine_law(Vec3::Zero(), Vec3(0.05, 0.04, 0.06), Vec3(1.0, 1.5, 0.7),
-                                   Vec3(0.0, 1.0, 2.0));
+  const ControlLaw sine =
+      sine_law(Vec3::Zero(), Vec3(0.05, 0.04, 0.06), Vec3(1.0, 1.5, 0.7), Vec3(0.0, 1.0, 2.0));
   const SimulationResult ref = simulate(m, hold, sine, tight(IntegratorKind::Rkf45));
   REQUIRE(ref.complete);
   REQUIRE((ref.samples.back().q - ref.samples.front().q).norm() > 0.1);

@@ -142,7 +142,8 @@ TEST_CASE("Each NLopt algorithm finds a known constrained optimum", "[tuning]") 
     o.budget = 4000;
     o.population = 40;
     int rows = 0;
-    const NloptResult r = nlopt_search(p, ev, o, [&](const ga::Report&) { ++rows; }, nullptr);
+    const NloptResult r = nlopt_search(
+        p, ev, o, [&](const ga::Report&) { ++rows; }, nullptr);
     INFO(algorithm << ": " << r.status << ", f = " << r.best.e.objective);
     CHECK(r.best.e.violation <= 1e-9);
     CHECK(r.best.e.objective == Approx(0.02).margin(1e-4));
@@ -166,7 +167,8 @@ TEST_CASE("Worst-case fitness over scenarios is the maximum of the single-scenar
   CHECK(scenarios[4].name == "mc2");
   CHECK(make_scenarios(c)[4].plant.l2 == scenarios[4].plant.l2);  // the same seed, the same draws
 
-  BreakpointProblem worst{c.manipulator, scenarios, false, FuzzyScaling{}, Inference::MinMax, {}, 0.0, 1.0};
+  BreakpointProblem worst{c.manipulator,     scenarios, false, FuzzyScaling{},
+                          Inference::MinMax, {},        0.0,   1.0};
   BreakpointProblem mean = worst;
   mean.mean_fitness = true;
   const ga::Genes x{0.1, 0.5, 0.2, 0.6};

@@ -28,7 +28,8 @@ const ControllerConfig& fuzzy_controller(const Config& c, const std::string& nam
 }  // namespace
 
 void setup_fis(CLI::App& app, Action& action) {
-  CLI::App* fis = app.add_subcommand("fis", "The fuzzy controller: export it or evaluate its surface");
+  CLI::App* fis =
+      app.add_subcommand("fis", "The fuzzy controller: export it or evaluate its surface");
   fis->require_subcommand(1);
 
   auto ex = std::make_shared<FisOptions>();
@@ -36,7 +37,9 @@ void setup_fis(CLI::App& app, Action& action) {
       "export", "Write the fuzzy controller as a MATLAB/Octave .fis or a fuzzylite .fll file");
   exp->add_option("config", ex->config, "config file (default: embedded)");
   exp->add_option("--controller", ex->controller, "fuzzy_pd controller name (default: the first)");
-  exp->add_option("--format", ex->format, "fis | fll")->required()->check(CLI::IsMember({"fis", "fll"}));
+  exp->add_option("--format", ex->format, "fis | fll")
+      ->required()
+      ->check(CLI::IsMember({"fis", "fll"}));
   exp->add_option("-o,--output", ex->output, "output file")->required();
   exp->callback([ex, &action] {
     action = [ex] {
@@ -52,10 +55,12 @@ void setup_fis(CLI::App& app, Action& action) {
 
   auto ev = std::make_shared<FisOptions>();
   CLI::App* eval = fis->add_subcommand(
-      "eval", "Write the normalised control surface e_hat,de_hat,u_hat on an N x N grid over [-1, 1]^2");
+      "eval",
+      "Write the normalised control surface e_hat,de_hat,u_hat on an N x N grid over [-1, 1]^2");
   eval->add_option("config", ev->config, "config file (default: embedded)");
   eval->add_option("--controller", ev->controller, "fuzzy_pd controller name (default: the first)");
-  eval->add_option("--grid", ev->grid, "grid points per axis (default 21)")->check(CLI::Range(2, 100000));
+  eval->add_option("--grid", ev->grid, "grid points per axis (default 21)")
+      ->check(CLI::Range(2, 100000));
   eval->add_option("--centroid", ev->centroid,
                    "config (the controller's own) | exact | matlab | octave | fuzzylite")
       ->check(CLI::IsMember({"config", "exact", "matlab", "octave", "fuzzylite"}));
@@ -69,17 +74,19 @@ void setup_fis(CLI::App& app, Action& action) {
       ControllerConfig k = fuzzy_controller(c, ev->controller);
       Fis f = make_fis(k);
       if (ev->centroid != "config") {
-        const Defuzzifier d = ev->centroid == "exact"    ? Defuzzifier{CentroidRule::Exact, 0}
-                              : ev->centroid == "matlab" ? Defuzzifier{CentroidRule::Discrete, ev->samples}
-                              : ev->centroid == "octave" ? Defuzzifier{CentroidRule::Trapezoid, ev->samples}
-                                                         : Defuzzifier{CentroidRule::Midpoint, ev->samples};
+        const Defuzzifier d =
+            ev->centroid == "exact"    ? Defuzzifier{CentroidRule::Exact, 0}
+            : ev->centroid == "matlab" ? Defuzzifier{CentroidRule::Discrete, ev->samples}
+            : ev->centroid == "octave" ? Defuzzifier{CentroidRule::Trapezoid, ev->samples}
+                                       : Defuzzifier{CentroidRule::Midpoint, ev->samples};
         f = make_fuzzy_pd_fis(k.error, k.rate, k.inference, d);
       }
       std::string s = "e_hat,de_hat,u_hat\n";
       for (int i = 0; i < ev->grid; ++i)
         for (int j = 0; j < ev->grid; ++j) {
           const double e = -1.0 + 2.0 * i / (ev->grid - 1), de = -1.0 + 2.0 * j / (ev->grid - 1);
-          s += format_number(e) + "," + format_number(de) + "," + format_number(f.evaluate(e, de)) + "\n";
+          s += format_number(e) + "," + format_number(de) + "," + format_number(f.evaluate(e, de)) +
+               "\n";
         }
       write_file_atomically(ev->output, s);
       return 0;

@@ -16,10 +16,12 @@ struct KinematicsOptions {
 void setup_ik(CLI::App& app, Action& action) {
   auto opt = std::make_shared<KinematicsOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "ik", "Inverse kinematics: joint angles q1,q2,q3 [rad] for a pose X Y [m] PHI [rad] in the "
-            "configured working modes; exit 1 if out of reach");
+      "ik",
+      "Inverse kinematics: joint angles q1,q2,q3 [rad] for a pose X Y [m] PHI [rad] in the "
+      "configured working modes; exit 1 if out of reach");
   cmd->add_option("pose", opt->values, "X Y PHI")->expected(3)->required()->allow_extra_args(false);
-  cmd->add_option("-c,--config", opt->config, "config file for the manipulator (default: embedded)");
+  cmd->add_option("-c,--config", opt->config,
+                  "config file for the manipulator (default: embedded)");
   cmd->callback([opt, &action] {
     action = [opt] {
       const Config c = load(opt->config, {});
@@ -41,17 +43,19 @@ void setup_ik(CLI::App& app, Action& action) {
 void setup_fk(CLI::App& app, Action& action) {
   auto opt = std::make_shared<KinematicsOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "fk", "Direct kinematics: every assembly mode for joint angles Q1 Q2 Q3 [rad], as CSV x,y,phi");
+      "fk",
+      "Direct kinematics: every assembly mode for joint angles Q1 Q2 Q3 [rad], as CSV x,y,phi");
   cmd->add_option("q", opt->values, "Q1 Q2 Q3")->expected(3)->required();
-  cmd->add_option("-c,--config", opt->config, "config file for the manipulator (default: embedded)");
+  cmd->add_option("-c,--config", opt->config,
+                  "config file for the manipulator (default: embedded)");
   cmd->callback([opt, &action] {
     action = [opt] {
       const Config c = load(opt->config, {});
       const Vec3 q(opt->values[0], opt->values[1], opt->values[2]);
       std::cout << "x,y,phi\n";
       for (const Pose& p : forward_kinematics_all(c.manipulator, q))
-        std::cout << format_number(p(0)) << "," << format_number(p(1)) << ","
-                  << format_number(p(2)) << "\n";
+        std::cout << format_number(p(0)) << "," << format_number(p(1)) << "," << format_number(p(2))
+                  << "\n";
       return 0;
     };
   });

@@ -45,9 +45,9 @@ void print_table(const std::vector<ControllerRun>& runs) {
               "rms_e_xy[m]", "|tau1|[Nm]", "|tau2|[Nm]", "|tau3|[Nm]", "|tau|[Nm]", "status");
   for (const ControllerRun& r : runs) {
     const RunMetrics& m = r.result.metrics;
-    std::printf("%-16s %12.6f %12.6f %10.4f %10.4f %10.4f %10.4f  %s\n", r.name.c_str(),
-                m.max_e_xy, m.rms_e_xy, m.max_abs_tau(0), m.max_abs_tau(1), m.max_abs_tau(2),
-                m.max_abs_tau_all, r.result.complete ? "ok" : "incomplete");
+    std::printf("%-16s %12.6f %12.6f %10.4f %10.4f %10.4f %10.4f  %s\n", r.name.c_str(), m.max_e_xy,
+                m.rms_e_xy, m.max_abs_tau(0), m.max_abs_tau(1), m.max_abs_tau(2), m.max_abs_tau_all,
+                r.result.complete ? "ok" : "incomplete");
   }
 }
 }  // namespace
@@ -58,7 +58,8 @@ void setup_run(CLI::App& app, Action& action) {
       "run", "Simulate every controller of the config on its trajectory and write the run files");
   cmd->add_option("config", opt->config, "config file (default: the embedded paper's case)");
   cmd->add_option("-o,--output", opt->dir, "output folder (default: output.dir, results/run)");
-  cmd->add_option("--set", opt->sets, "override a config value: KEY=VALUE, e.g. controllers.0.kp=12")
+  cmd->add_option("--set", opt->sets,
+                  "override a config value: KEY=VALUE, e.g. controllers.0.kp=12")
       ->take_all();
   cmd->add_flag("-q,--quiet", opt->quiet, "no statistics on stderr");
   cmd->add_flag("--scenarios", opt->scenarios,
@@ -71,8 +72,8 @@ void setup_run(CLI::App& app, Action& action) {
         throw ConfigError({(opt->config.empty() ? std::string("<embedded>") : opt->config) +
                            ": controllers: the config lists no controller to run"});
       const auto trajectory = make_trajectory(config.trajectory);
-      const TrajectoryCheck check = check_trajectory(config.manipulator, *trajectory,
-                                                     config.simulation.output_dt);
+      const TrajectoryCheck check =
+          check_trajectory(config.manipulator, *trajectory, config.simulation.output_dt);
       if (check.min_type1 < kSingularityWarning || check.min_abs_type2 < kSingularityWarning)
         std::fprintf(stderr,
                      "warning: the trajectory comes near a singularity (min |sin(beta_i - "

@@ -24,8 +24,9 @@ struct TuneCliOptions {
 void setup_tune(CLI::App& app, Action& action) {
   auto opt = std::make_shared<TuneCliOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "tune", "Two-level tuning: level 1 scaling from a PD run, level 2 breakpoints by the GA "
-              "(or an NLopt optimiser); writes tuned.yaml, history.csv, summary.csv");
+      "tune",
+      "Two-level tuning: level 1 scaling from a PD run, level 2 breakpoints by the GA "
+      "(or an NLopt optimiser); writes tuned.yaml, history.csv, summary.csv");
   cmd->add_option("config", opt->config, "config file (default: the embedded paper's case)");
   cmd->add_option("-o,--output", opt->dir, "output folder (default results/tune)");
   cmd->add_option("--seed", opt->seed, "random seed (tuning.seed)")->check(CLI::NonNegativeNumber);
@@ -45,8 +46,10 @@ void setup_tune(CLI::App& app, Action& action) {
       std::vector<std::string> sets = opt->sets;
       if (opt->seed >= 0) sets.push_back("tuning.seed=" + std::to_string(opt->seed));
       if (opt->threads >= 0) sets.push_back("tuning.threads=" + std::to_string(opt->threads));
-      if (opt->population >= 0) sets.push_back("tuning.population=" + std::to_string(opt->population));
-      if (opt->generations >= 0) sets.push_back("tuning.generations=" + std::to_string(opt->generations));
+      if (opt->population >= 0)
+        sets.push_back("tuning.population=" + std::to_string(opt->population));
+      if (opt->generations >= 0)
+        sets.push_back("tuning.generations=" + std::to_string(opt->generations));
       if (!opt->algorithm.empty()) sets.push_back("tuning.algorithm=" + opt->algorithm);
       const Config config = load(opt->config, sets);
       TuneOptions t;

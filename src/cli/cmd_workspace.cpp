@@ -18,8 +18,9 @@ struct WorkspaceOptions {
 void setup_workspace(CLI::App& app, Action& action) {
   auto opt = std::make_shared<WorkspaceOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "workspace", "Reachability and both singularity measures over a grid of platform positions "
-                   "at orientation PHI: CSV x,y,reachable,type1,type2");
+      "workspace",
+      "Reachability and both singularity measures over a grid of platform positions "
+      "at orientation PHI: CSV x,y,reachable,type1,type2");
   cmd->add_option("config", opt->config, "config file (default: embedded)");
   cmd->add_option("--phi", opt->phi, "platform orientation [rad] (default 0)");
   cmd->add_option("--grid", opt->grid, "grid points per axis (default 101)")
@@ -30,8 +31,8 @@ void setup_workspace(CLI::App& app, Action& action) {
       const Config c = load(opt->config, {});
       std::string s = "x,y,reachable,type1,type2\n";
       for (const WorkspacePoint& w : workspace_grid(c.manipulator, opt->phi, opt->grid))
-        s += format_number(w.x) + "," + format_number(w.y) + "," + (w.reachable ? "1" : "0") +
-             "," + format_number(w.type1) + "," + format_number(w.type2) + "\n";
+        s += format_number(w.x) + "," + format_number(w.y) + "," + (w.reachable ? "1" : "0") + "," +
+             format_number(w.type1) + "," + format_number(w.type2) + "\n";
       write_file_atomically(opt->output, s);
       return 0;
     };

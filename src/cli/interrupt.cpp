@@ -6,7 +6,9 @@ namespace rrr::cli {
 
 namespace {
 std::atomic<bool> g_stop{false};
-extern "C" void request_stop(int) { g_stop = true; }
+extern "C" void request_stop(int) {
+  g_stop = true;
+}
 }  // namespace
 
 const std::atomic<bool>& interrupt_flag() {

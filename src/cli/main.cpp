@@ -19,8 +19,9 @@ int main(int argc, char** argv) {
 #ifdef RRR_HAVE_MPI
   mpi_start(argc, argv);  // only under mpirun or srun
 #endif
-  CLI::App app{"rrr-sim: a planar 3-RRR parallel manipulator, its dynamics and its PD and fuzzy "
-               "PD controllers"};
+  CLI::App app{
+      "rrr-sim: a planar 3-RRR parallel manipulator, its dynamics and its PD and fuzzy "
+      "PD controllers"};
   app.set_version_flag("--version", std::string("rrr-sim ") + RRR_VERSION);
   app.require_subcommand(1);
   cli::Action action;

@@ -7,8 +7,7 @@
 namespace rrr {
 
 Fis::Fis(std::vector<Triangle> input1, std::vector<Triangle> input2, std::vector<Triangle> output,
-         std::vector<int> rules, Inference inference, Defuzzifier defuzzifier, double lo,
-         double hi)
+         std::vector<int> rules, Inference inference, Defuzzifier defuzzifier, double lo, double hi)
     : n1_(int(input1.size())),
       n2_(int(input2.size())),
       no_(int(output.size())),
@@ -16,8 +15,8 @@ Fis::Fis(std::vector<Triangle> input1, std::vector<Triangle> input2, std::vector
       defuzzifier_(defuzzifier),
       lo_(lo),
       hi_(hi) {
-  if (n1_ > kMaxInputSets || n2_ > kMaxInputSets || no_ > kMaxOutputSets || n1_ == 0 ||
-      n2_ == 0 || no_ == 0 || rules.size() != size_t(n1_ * n2_))
+  if (n1_ > kMaxInputSets || n2_ > kMaxInputSets || no_ > kMaxOutputSets || n1_ == 0 || n2_ == 0 ||
+      no_ == 0 || rules.size() != size_t(n1_ * n2_))
     throw std::invalid_argument("fis: set counts or rule table size out of range");
   std::copy(input1.begin(), input1.end(), in1_.begin());
   std::copy(input2.begin(), input2.end(), in2_.begin());
@@ -76,7 +75,7 @@ double Fis::exact_min_max_centroid(const Firing& f) const {
   sort_prefix(pts, np);
 
   double area = 0.0, moment = 0.0;
-  std::array<double, 2 + kMaxOutputSets * (kMaxOutputSets - 1) / 2> sub;
+  std::array<double, 2 + kMaxOutputSets*(kMaxOutputSets - 1) / 2> sub;
   std::array<double, kMaxOutputSets> slope, icpt;
   for (int k = 0; k + 1 < np; ++k) {
     const double x0 = pts[k], x1 = pts[k + 1];

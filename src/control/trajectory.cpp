@@ -12,8 +12,8 @@ Profile quintic_profile(double tau) {
           60.0 * tau * (1.0 - 3.0 * tau + 2.0 * t2)};
 }
 
-CircleTrajectory::CircleTrajectory(double duration, Vec2 center, double radius,
-                                   double start_angle, double turns, double phi)
+CircleTrajectory::CircleTrajectory(double duration, Vec2 center, double radius, double start_angle,
+                                   double turns, double phi)
     : Trajectory(duration),
       center_(center),
       radius_(radius),
@@ -91,7 +91,8 @@ PoseSample SplineTrajectory::at(double t) const {
   const Pose &m0 = second_[k], &m1 = second_[k + 1];
   PoseSample r;
   r.p = a * p_[k] + b * p_[k + 1] + ((a * a * a - a) * m0 + (b * b * b - b) * m1) * (h * h / 6.0);
-  r.dp = (p_[k + 1] - p_[k]) / h + ((1.0 - 3.0 * a * a) * m0 + (3.0 * b * b - 1.0) * m1) * (h / 6.0);
+  r.dp =
+      (p_[k + 1] - p_[k]) / h + ((1.0 - 3.0 * a * a) * m0 + (3.0 * b * b - 1.0) * m1) * (h / 6.0);
   r.ddp = a * m0 + b * m1;
   return r;
 }

@@ -166,8 +166,8 @@ class Section {
     if (!has(key)) return def;
     const YAML::Node n = get(key);
     if (!n.IsSequence() || n.size() != size_t(N)) {
-      r_.fail(n, join(key), "must be a list of " + std::to_string(N) + " numbers (got " +
-                                show(n) + ")");
+      r_.fail(n, join(key),
+              "must be a list of " + std::to_string(N) + " numbers (got " + show(n) + ")");
       return def;
     }
     Eigen::Matrix<double, N, 1> v;
@@ -232,6 +232,19 @@ bool read_columns(Section& s, const std::string& key, const std::string& file,
     s.reader().fail(n, s.join(key), std::string("cannot be read: ") + e.what());
     return false;
   }
+}
+
+/// A CSV file of times and three columns (t,x,y,phi or t,tau1,tau2,tau3) named by key.
+bool read_time_table(Reader& r, Section& s, const std::vector<std::string>& names, bool first_zero,
+                     std::string& file, std::vector<double>& times, std::vector<Vec3>& rows) {
+  s.require("file");
+  if (!s.has("file")) return false;
+  file = resolve_path(r, s.text("file", ""));
+  std::vector<std::vector<double>> cols;
+  if (!read_columns(s, "file", file, names, cols)) return false;
+  times = cols[0];
+  for (size_t k = 0; k < cols[0].size(); ++k) rows.emplace_back(cols[1][k], cols[2][k], cols[3][k]);
+  return check_times(s, s.get("file"), s.join("file"), times, first_zero);
 }
 
 void read_manipulator(Reader& r, const YAML::Node& node, Manipulator& m) {
@@ -317,23 +330,15 @@ void read_trajectory(Reader& r, const YAML::Node& node, TrajectoryConfig& t,
                  format_number(t.duration) + " s");
   } else {
     forbid({"center", "radius", "start_angle", "turns", "phi", "from", "to", "points"});
-    s.require("file");
-    if (!s.has("file")) return;
-    t.file = resolve_path(r, s.text("file", ""));
-    std::vector<std::vector<double>> cols;
-    if (!read_columns(s, "file", t.file, {"t", "x", "y", "phi"}, cols)) return;
-    t.times = cols[0];
-    for (size_t k = 0; k < cols[0].size(); ++k) t.poses.emplace_back(cols[1][k], cols[2][k], cols[3][k]);
-    check_times(s, s.get("file"), s.join("file"), t.times, true);
+    read_time_table(r, s, {"t", "x", "y", "phi"}, true, t.file, t.times, t.poses);
   }
 }
 
-void read_simulation(Reader& r, const YAML::Node& node, SimulationSettings& sim,
-                     double duration) {
+void read_simulation(Reader& r, const YAML::Node& node, SimulationSettings& sim, double duration) {
   Section s(r, node, "simulation",
             {"integrator", "rtol", "atol", "step", "max_step", "output_dt", "control_dt"});
-  const std::string name =
-      s.text("integrator", integrator_name(sim.integrator), {"rkf45", "cvode-adams", "cvode-bdf", "rk4"});
+  const std::string name = s.text("integrator", integrator_name(sim.integrator),
+                                  {"rkf45", "cvode-adams", "cvode-bdf", "rk4"});
   sim.integrator = name == "cvode-adams" ? IntegratorKind::CvodeAdams
                    : name == "cvode-bdf" ? IntegratorKind::CvodeBdf
                    : name == "rk4"       ? IntegratorKind::Rk4
@@ -346,8 +351,8 @@ void read_simulation(Reader& r, const YAML::Node& node, SimulationSettings& sim,
   sim.control_dt = s.number("control_dt", sim.control_dt, non_negative);
   if (sim.output_dt > duration)
     r.fail(s.get("output_dt"), s.join("output_dt"),
-           "is longer than the trajectory's duration (got " + format_number(sim.output_dt) +
-               " > " + format_number(duration) + ")");
+           "is longer than the trajectory's duration (got " + format_number(sim.output_dt) + " > " +
+               format_number(duration) + ")");
   if (sim.control_dt > duration)
     r.fail(s.get("control_dt"), s.join("control_dt"),
            "is longer than the trajectory's duration (got " + format_number(sim.control_dt) +
@@ -361,7 +366,8 @@ void read_simulation(Reader& r, const YAML::Node& node, SimulationSettings& sim,
   };
   too_many("output_dt", sim.output_dt, kMaxOutputSamples, "output samples");
   too_many("control_dt", sim.control_dt, kMaxOutputSamples, "control samples");
-  if (sim.integrator == IntegratorKind::Rk4) too_many("step", sim.step, kMaxFixedSteps, "rk4 steps");
+  if (sim.integrator == IntegratorKind::Rk4)
+    too_many("step", sim.step, kMaxFixedSteps, "rk4 steps");
 }
 
 void read_breakpoints(Section& s, const std::string& key, Breakpoints& b) {
@@ -389,14 +395,7 @@ void read_torque(Reader& r, Section& parent, TorqueConfig& t) {
   } else {
     for (const char* k : {"offset", "amplitude", "frequency", "phase"})
       if (s.has(k)) r.fail(s.get(k), s.join(k), "does not apply to csv torques");
-    s.require("file");
-    if (!s.has("file")) return;
-    t.file = resolve_path(r, s.text("file", ""));
-    std::vector<std::vector<double>> cols;
-    if (!read_columns(s, "file", t.file, {"t", "tau1", "tau2", "tau3"}, cols)) return;
-    t.times = cols[0];
-    for (size_t k = 0; k < cols[0].size(); ++k) t.torques.emplace_back(cols[1][k], cols[2][k], cols[3][k]);
-    check_times(s, s.get("file"), s.join("file"), t.times, false);
+    read_time_table(r, s, {"t", "tau1", "tau2", "tau3"}, false, t.file, t.times, t.torques);
   }
 }
 
@@ -406,19 +405,27 @@ void read_controller(Reader& r, const YAML::Node& node, const std::string& path,
   std::string type;
   if (node.IsMap() && node["type"] && node["type"].IsScalar()) type = node["type"].Scalar();
   std::vector<std::string> keys = common;
-  if (type == "pd") keys.insert(keys.end(), {"kp", "kd"});
-  else if (type == "fuzzy_pd") keys.insert(keys.end(), {"kp", "kd", "scaling", "breakpoints", "inference"});
-  else if (type == "open_loop") keys.insert(keys.end(), {"torque"});
-  else keys.insert(keys.end(), {"kp", "kd", "scaling", "breakpoints", "inference", "torque"});
+  if (type == "pd")
+    keys.insert(keys.end(), {"kp", "kd"});
+  else if (type == "fuzzy_pd")
+    keys.insert(keys.end(), {"kp", "kd", "scaling", "breakpoints", "inference"});
+  else if (type == "open_loop")
+    keys.insert(keys.end(), {"torque"});
+  else
+    keys.insert(keys.end(), {"kp", "kd", "scaling", "breakpoints", "inference", "torque"});
   Section s(r, node, path, keys);
   s.require("name");
   s.require("type");
   c.name = s.text("name", "");
   if (s.has("name")) {
-    const bool safe = !c.name.empty() && c.name.find_first_not_of(
-        "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") == std::string::npos &&
-        c.name != "." && c.name != "..";
-    if (!safe) r.fail(s.get("name"), s.join("name"), "must be letters, digits, '_', '-' or '.' (it names a folder; got '" + c.name + "')");
+    const bool safe = !c.name.empty() &&
+                      c.name.find_first_not_of(
+                          "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") ==
+                          std::string::npos &&
+                      c.name != "." && c.name != "..";
+    if (!safe)
+      r.fail(s.get("name"), s.join("name"),
+             "must be letters, digits, '_', '-' or '.' (it names a folder; got '" + c.name + "')");
   }
   c.type = s.text("type", "", {"pd", "fuzzy_pd", "open_loop"});
   c.torque_limit = s.number("torque_limit", 0.0, non_negative);
@@ -457,10 +464,9 @@ void read_controller(Reader& r, const YAML::Node& node, const std::string& path,
 
 void read_tuning(Reader& r, const YAML::Node& node, TuningConfig& t) {
   Section s(r, node, "tuning",
-            {"controller", "algorithm", "population", "generations", "elite",
-             "crossover_fraction", "crossover_ratio", "bits", "penalty", "torque_bound", "seed",
-             "threads", "stall_generations", "polish", "scenarios", "monte_carlo",
-             "scenario_fitness"});
+            {"controller", "algorithm", "population", "generations", "elite", "crossover_fraction",
+             "crossover_ratio", "bits", "penalty", "torque_bound", "seed", "threads",
+             "stall_generations", "polish", "scenarios", "monte_carlo", "scenario_fitness"});
   t.controller = s.text("controller", t.controller);
   t.algorithm = s.text("algorithm", t.algorithm,
                        {"ga", "isres", "esch", "crs2", "direct-l", "direct", "mlsl"});
@@ -596,15 +602,19 @@ void apply_override(Reader& r, YAML::Node& root, const std::string& spec) {
 
 const char* integrator_name(IntegratorKind k) {
   switch (k) {
-    case IntegratorKind::CvodeAdams: return "cvode-adams";
-    case IntegratorKind::CvodeBdf: return "cvode-bdf";
-    case IntegratorKind::Rk4: return "rk4";
-    default: return "rkf45";
+    case IntegratorKind::CvodeAdams:
+      return "cvode-adams";
+    case IntegratorKind::CvodeBdf:
+      return "cvode-bdf";
+    case IntegratorKind::Rk4:
+      return "rk4";
+    default:
+      return "rkf45";
   }
 }
 
-Config parse_config(const std::string& text, const std::string& source,
-                    const std::string& base_dir, const std::vector<std::string>& overrides) {
+Config parse_config(const std::string& text, const std::string& source, const std::string& base_dir,
+                    const std::vector<std::string>& overrides) {
   Reader r{source, base_dir, {}, {}};
   YAML::Node root;
   try {
@@ -618,7 +628,8 @@ Config parse_config(const std::string& text, const std::string& source,
   if (!r.errors.empty()) throw ConfigError(r.errors);
 
   Config c;
-  Section top(r, root, "", {"manipulator", "trajectory", "simulation", "controllers", "tuning", "output"});
+  Section top(r, root, "",
+              {"manipulator", "trajectory", "simulation", "controllers", "tuning", "output"});
   if (!root.IsMap()) throw ConfigError(r.errors);
   read_manipulator(r, top.get("manipulator"), c.manipulator);
   read_trajectory(r, top.get("trajectory"), c.trajectory);
@@ -652,13 +663,12 @@ Config parse_config(const std::string& text, const std::string& source,
 
   // The start pose must close the loops, and the whole path stay reachable and regular.
   const auto trajectory = make_trajectory(c.trajectory);
-  const TrajectoryCheck check =
-      check_trajectory(c.manipulator, *trajectory,
-                       std::min(c.simulation.output_dt, c.trajectory.duration / 1000.0));
+  const TrajectoryCheck check = check_trajectory(
+      c.manipulator, *trajectory, std::min(c.simulation.output_dt, c.trajectory.duration / 1000.0));
   if (!check.ok) {
     char buf[200];
-    std::snprintf(buf, sizeof buf, "at t=%.6g s, pose (%.6g, %.6g, %.6g): ", check.t,
-                  check.p(0), check.p(1), check.p(2));
+    std::snprintf(buf, sizeof buf, "at t=%.6g s, pose (%.6g, %.6g, %.6g): ", check.t, check.p(0),
+                  check.p(1), check.p(2));
     r.fail(top.get("trajectory"), "trajectory", buf + check.reason);
     throw ConfigError(r.errors);
   }

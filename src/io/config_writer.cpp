@@ -7,7 +7,9 @@
 namespace rrr {
 namespace {
 
-YAML::Emitter& num(YAML::Emitter& e, double v) { return e << format_number(v); }
+YAML::Emitter& num(YAML::Emitter& e, double v) {
+  return e << format_number(v);
+}
 
 template <typename V>
 void list(YAML::Emitter& e, const V& v) {
@@ -54,7 +56,6 @@ void trajectory(YAML::Emitter& e, const TrajectoryConfig& t) {
     e << YAML::Key << "file" << YAML::Value << t.file;
   }
   e << YAML::EndMap;
-
 }
 
 }  // namespace
@@ -115,14 +116,14 @@ std::string resolved_config_yaml(const Config& c) {
         kv(e, "su", k.scaling.su);
         e << YAML::EndMap;
       }
-      e << YAML::Key << "breakpoints" << YAML::Value << YAML::Flow << YAML::BeginMap
-        << YAML::Key << "error" << YAML::Value;
+      e << YAML::Key << "breakpoints" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+        << "error" << YAML::Value;
       list(e, Vec2(k.error.s1, k.error.s2));
       e << YAML::Key << "rate" << YAML::Value;
       list(e, Vec2(k.rate.s1, k.rate.s2));
       e << YAML::EndMap;
-      e << YAML::Key << "inference" << YAML::Value << YAML::Flow << YAML::BeginMap
-        << YAML::Key << "method" << YAML::Value
+      e << YAML::Key << "inference" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+        << "method" << YAML::Value
         << (k.inference == Inference::ProductSum ? "product-sum" : "min-max") << YAML::Key
         << "samples" << YAML::Value << k.samples << YAML::EndMap;
     }
@@ -206,8 +207,8 @@ std::string resolved_config_yaml(const Config& c) {
   }
   e << YAML::EndMap;
 
-  e << YAML::Key << "output" << YAML::Value << YAML::BeginMap << YAML::Key << "dir"
-    << YAML::Value << c.output_dir << YAML::EndMap;
+  e << YAML::Key << "output" << YAML::Value << YAML::BeginMap << YAML::Key << "dir" << YAML::Value
+    << c.output_dir << YAML::EndMap;
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
 }

@@ -21,8 +21,8 @@ std::vector<Scenario> make_scenarios(const Config& c) {
   std::vector<Scenario> out{{"nominal", c.manipulator, nominal, c.simulation}};
   for (const ScenarioConfig& sc : c.tuning.scenarios) {
     Scenario s{sc.name,
-               vary(c.manipulator, {sc.payload_mass, sc.payload_inertia, sc.l1_scale,
-                                    sc.l2_scale, sc.l3_scale, sc.mass_scale}),
+               vary(c.manipulator, {sc.payload_mass, sc.payload_inertia, sc.l1_scale, sc.l2_scale,
+                                    sc.l3_scale, sc.mass_scale}),
                sc.own_trajectory ? make_trajectory(sc.trajectory) : nominal, c.simulation};
     if (sc.control_dt >= 0.0) s.simulation.control_dt = sc.control_dt;
     out.push_back(s);

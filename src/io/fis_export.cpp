@@ -22,8 +22,10 @@ std::string fis_text(const Fis& f, const std::string& name) {
   int rules = 0;
   for (int i = 0; i < f.input_size(0); ++i)
     for (int j = 0; j < f.input_size(1); ++j) rules += f.rule(i, j) >= 0;
-  std::string s = "[System]\nName='" + name + "'\nType='mamdani'\nVersion=2.0\nNumInputs=2\n"
-                  "NumOutputs=1\nNumRules=" + std::to_string(rules) + "\n";
+  std::string s = "[System]\nName='" + name +
+                  "'\nType='mamdani'\nVersion=2.0\nNumInputs=2\n"
+                  "NumOutputs=1\nNumRules=" +
+                  std::to_string(rules) + "\n";
   s += minmax ? "AndMethod='min'\nOrMethod='max'\nImpMethod='min'\nAggMethod='max'\n"
               : "AndMethod='prod'\nOrMethod='probor'\nImpMethod='prod'\nAggMethod='sum'\n";
   s += "DefuzzMethod='centroid'\n";
@@ -34,8 +36,8 @@ std::string fis_text(const Fis& f, const std::string& name) {
       s += "MF" + std::to_string(k + 1) + "='E" + std::to_string(w + 1) + std::to_string(k + 1) +
            "':'trimf',[" + triple(f.input_set(w, k), " ") + "]\n";
   }
-  s += "\n[Output1]\nName='u_hat'\nRange=[" + range(f, " ") + "]\nNumMFs=" +
-       std::to_string(f.output_size()) + "\n";
+  s += "\n[Output1]\nName='u_hat'\nRange=[" + range(f, " ") +
+       "]\nNumMFs=" + std::to_string(f.output_size()) + "\n";
   for (int k = 0; k < f.output_size(); ++k)
     s += "MF" + std::to_string(k + 1) + "='U" + std::to_string(k + 1) + "':'trimf',[" +
          triple(f.output_set(k), " ") + "]\n";
@@ -52,8 +54,8 @@ std::string fll_text(const Fis& f, const std::string& name, int resolution) {
   const bool minmax = f.inference() == Inference::MinMax;
   std::string s = "Engine: " + name + "\n";
   for (int w = 0; w < 2; ++w) {
-    s += std::string("InputVariable: ") + kInputNames[w] + "\n  enabled: true\n  range: " +
-         range(f, " ") + "\n  lock-range: true\n";
+    s += std::string("InputVariable: ") + kInputNames[w] +
+         "\n  enabled: true\n  range: " + range(f, " ") + "\n  lock-range: true\n";
     for (int k = 0; k < f.input_size(w); ++k)
       s += "  term: E" + std::to_string(w + 1) + std::to_string(k + 1) + " Triangle " +
            triple(f.input_set(w, k), " ") + "\n";
@@ -65,9 +67,10 @@ std::string fll_text(const Fis& f, const std::string& name, int resolution) {
   for (int k = 0; k < f.output_size(); ++k)
     s += "  term: U" + std::to_string(k + 1) + " Triangle " + triple(f.output_set(k), " ") + "\n";
   s += std::string("RuleBlock: rules\n  enabled: true\n  conjunction: ") +
-       (minmax ? "Minimum" : "AlgebraicProduct") + "\n  disjunction: " +
-       (minmax ? "Maximum" : "AlgebraicSum") + "\n  implication: " +
-       (minmax ? "Minimum" : "AlgebraicProduct") + "\n  activation: General\n";
+       (minmax ? "Minimum" : "AlgebraicProduct") +
+       "\n  disjunction: " + (minmax ? "Maximum" : "AlgebraicSum") +
+       "\n  implication: " + (minmax ? "Minimum" : "AlgebraicProduct") +
+       "\n  activation: General\n";
   for (int i = 0; i < f.input_size(0); ++i)
     for (int j = 0; j < f.input_size(1); ++j)
       if (f.rule(i, j) >= 0)

@@ -21,8 +21,7 @@ void prepare_output_dir(const std::string& dir) {
   {
     std::ofstream out(probe);
     if (!(out << "probe\n") || !(out.flush()))
-      throw OutputError(dir + ": the output folder is not writable (" + std::strerror(errno) +
-                        ")");
+      throw OutputError(dir + ": the output folder is not writable (" + std::strerror(errno) + ")");
   }
   fs::remove(probe, ec);
 }
@@ -88,8 +87,7 @@ std::string trajectory_csv(const SimulationResult& r) {
 
 std::string torques_csv(const SimulationResult& r, bool fuzzy) {
   std::string s = "t,tau1,tau2,tau3,e1,e2,e3,de1,de2,de3";
-  if (fuzzy)
-    s += ",e_hat1,e_hat2,e_hat3,de_hat1,de_hat2,de_hat3,u_hat1,u_hat2,u_hat3";
+  if (fuzzy) s += ",e_hat1,e_hat2,e_hat3,de_hat1,de_hat2,de_hat3,u_hat1,u_hat2,u_hat3";
   s += '\n';
   for (const Sample& x : r.samples) {
     Row row{s};
@@ -127,15 +125,21 @@ namespace {
 std::string json_string(const std::string& s) {
   std::string q = "\"";
   for (char c : s) {
-    if (c == '"' || c == '\\') q += '\\', q += c;
-    else if (c == '\n') q += "\\n";
-    else if (static_cast<unsigned char>(c) < 0x20) q += ' ';
-    else q += c;
+    if (c == '"' || c == '\\')
+      q += '\\', q += c;
+    else if (c == '\n')
+      q += "\\n";
+    else if (static_cast<unsigned char>(c) < 0x20)
+      q += ' ';
+    else
+      q += c;
   }
   return q + "\"";
 }
 
-std::string json_number(double v) { return std::isfinite(v) ? format_number(v) : "null"; }
+std::string json_number(double v) {
+  return std::isfinite(v) ? format_number(v) : "null";
+}
 
 void yaml_to_json(const YAML::Node& n, std::string& out) {
   if (n.IsMap()) {
@@ -169,7 +173,8 @@ void yaml_to_json(const YAML::Node& n, std::string& out) {
 }  // namespace
 
 std::string summary_json(const std::vector<ControllerRun>& runs, const std::string& config_yaml) {
-  std::string s = "{\n  \"rrr_sim_version\": " + json_string(RRR_VERSION) + ",\n  \"controllers\": [";
+  std::string s =
+      "{\n  \"rrr_sim_version\": " + json_string(RRR_VERSION) + ",\n  \"controllers\": [";
   for (size_t k = 0; k < runs.size(); ++k) {
     const ControllerRun& c = runs[k];
     const RunMetrics& m = c.result.metrics;
@@ -177,12 +182,14 @@ std::string summary_json(const std::vector<ControllerRun>& runs, const std::stri
       return "[" + json_number(v(0)) + ", " + json_number(v(1)) + ", " + json_number(v(2)) + "]";
     };
     s += std::string(k ? "," : "") + "\n    {\"controller\": " + json_string(c.name) +
-         ", \"max_e_xy\": " + json_number(m.max_e_xy) + ", \"rms_e_xy\": " +
-         json_number(m.rms_e_xy) + ", \"max_abs_e_q\": " + vec(m.max_abs_e_q) +
-         ", \"max_abs_tau_motor\": " + vec(m.max_abs_tau) + ", \"max_abs_tau\": " +
-         json_number(m.max_abs_tau_all) + ", \"e_max\": " + json_number(m.e_max) +
-         ", \"samples\": " + std::to_string(c.result.samples.size()) + ", \"rhs_evals\": " +
-         std::to_string(c.result.rhs_evals) + ", \"wall_s\": " + json_number(c.result.wall_s) +
+         ", \"max_e_xy\": " + json_number(m.max_e_xy) +
+         ", \"rms_e_xy\": " + json_number(m.rms_e_xy) + ", \"max_abs_e_q\": " + vec(m.max_abs_e_q) +
+         ", \"max_abs_tau_motor\": " + vec(m.max_abs_tau) +
+         ", \"max_abs_tau\": " + json_number(m.max_abs_tau_all) +
+         ", \"e_max\": " + json_number(m.e_max) +
+         ", \"samples\": " + std::to_string(c.result.samples.size()) +
+         ", \"rhs_evals\": " + std::to_string(c.result.rhs_evals) +
+         ", \"wall_s\": " + json_number(c.result.wall_s) +
          ", \"complete\": " + (c.result.complete ? "true" : "false") +
          ", \"status\": " + json_string(c.result.status) + "}";
   }

@@ -27,8 +27,8 @@ void resolve_auto_scaling(Config& config) {
     pd.torque_limit = c.torque_limit;
     const ControllerRun run = run_controller(config, pd);
     if (!run.result.complete)
-      throw std::runtime_error("level 1 of " + c.name + ": the PD run failed: " +
-                               run.result.status);
+      throw std::runtime_error("level 1 of " + c.name +
+                               ": the PD run failed: " + run.result.status);
     c.scaling = level1_scaling(c.kp, c.kd, run.result.metrics.e_max);
     c.scaling_auto = false;
   }
@@ -43,7 +43,8 @@ std::vector<ControllerRun> run_scenarios(Config& config) {
     for (const Scenario& s : scenarios) {
       ControllerRun run;
       run.name = c.name + "@" + s.name;
-      run.result = simulate_mismatched(s.plant, config.manipulator, *s.trajectory, law, s.simulation);
+      run.result =
+          simulate_mismatched(s.plant, config.manipulator, *s.trajectory, law, s.simulation);
       runs.push_back(std::move(run));
     }
   }

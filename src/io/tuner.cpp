@@ -10,9 +10,9 @@
 #include "rrr/io/factory.hpp"
 #include "rrr/io/results.hpp"
 #include "rrr/tuning/breakpoint_problem.hpp"
+#include "rrr/tuning/caching_evaluator.hpp"
 #include "rrr/tuning/level1.hpp"
 #include "rrr/tuning/nlopt_search.hpp"
-#include "rrr/tuning/caching_evaluator.hpp"
 #include "rrr/tuning/threaded_evaluator.hpp"
 #ifdef RRR_HAVE_MPI
 #include "rrr/tuning/mpi_evaluator.hpp"
@@ -50,8 +50,10 @@ std::string fingerprint(Config c) {
 void write_checkpoint(const std::string& path, const std::string& print, const ga::State& s,
                       const std::string& history) {
   std::ostringstream o;
-  o << "rrr-sim-checkpoint 1\n" << print.size() << "\n" << print << serialise(s)
-    << "history " << history.size() << "\n" << history;
+  o << "rrr-sim-checkpoint 1\n"
+    << print.size() << "\n"
+    << print << serialise(s) << "history " << history.size() << "\n"
+    << history;
   write_file_atomically(path, o.str());
 }
 
@@ -115,10 +117,11 @@ TuneOutcome tune(const Config& config, const TuneOptions& opt) {
   for (const auto& k : config.controllers)
     if (k.name == tc.controller) fuzzy = &k;
   if (!fuzzy || fuzzy->type != "fuzzy_pd")
-    throw ConfigError({"tuning.controller: '" + tc.controller +
-                       "' is not a fuzzy_pd controller of this config"});
+    throw ConfigError(
+        {"tuning.controller: '" + tc.controller + "' is not a fuzzy_pd controller of this config"});
   if (opt.resume && tc.algorithm != "ga")
-    throw ConfigError({"--resume: only the ga keeps a checkpoint (algorithm is " + tc.algorithm + ")"});
+    throw ConfigError(
+        {"--resume: only the ga keeps a checkpoint (algorithm is " + tc.algorithm + ")"});
 
   const auto trajectory = make_trajectory(config.trajectory);
   // Level 1: the PD run with the fuzzy controller's kp, kd.
@@ -134,10 +137,13 @@ TuneOutcome tune(const Config& config, const TuneOptions& opt) {
   const FuzzyScaling scaling = level1_scaling(pd.kp, pd.kd, pd_run.result.metrics.e_max);
   const double bound = tc.torque_bound_pd ? pd_run.result.metrics.max_abs_tau_all : tc.torque_bound;
 
-  const Defuzzifier defuzz = fuzzy->samples > 1 ? Defuzzifier{CentroidRule::Discrete, fuzzy->samples}
-                                                : Defuzzifier{CentroidRule::Exact, 0};
-  BreakpointProblem problem{config.manipulator, make_scenarios(config), tc.scenario_mean,
-                            scaling, fuzzy->inference, defuzz, fuzzy->torque_limit, bound};
+  const Defuzzifier defuzz = fuzzy->samples > 1
+                                 ? Defuzzifier{CentroidRule::Discrete, fuzzy->samples}
+                                 : Defuzzifier{CentroidRule::Exact, 0};
+  BreakpointProblem problem{config.manipulator,  make_scenarios(config),
+                            tc.scenario_mean,    scaling,
+                            fuzzy->inference,    defuzz,
+                            fuzzy->torque_limit, bound};
   auto fuzzy_run = [&](const std::string& name, Breakpoints e, Breakpoints r) {
     return run_law(name, config, *trajectory,
                    fuzzy_pd_law(scaling, e, r, fuzzy->inference, defuzz, fuzzy->torque_limit));
@@ -181,9 +187,11 @@ TuneOutcome tune(const Config& config, const TuneOptions& opt) {
   };
   auto progress = [&](const ga::Report& r) {
     if (!opt.progress) return;
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double left = r.generation > 0 ? s / r.generation * (tc.generations - r.generation) : 0.0;
-    std::fprintf(stderr, "\r[%s] generation %d/%d  best %.6g  %ld evaluations  %.0f/s  %.0f s left   ",
+    std::fprintf(stderr,
+                 "\r[%s] generation %d/%d  best %.6g  %ld evaluations  %.0f/s  %.0f s left   ",
                  tc.algorithm.c_str(), r.generation, tc.generations, r.best_fitness, r.evaluations,
                  r.evaluations / std::max(s, 1e-9), left);
   };
@@ -235,12 +243,15 @@ TuneOutcome tune(const Config& config, const TuneOptions& opt) {
     no.population = tc.population;
     no.penalty = tc.penalty_initial * tc.penalty_factor;
     no.seed = uint64_t(tc.seed);
-    const NloptResult r = nlopt_search(space, evaluator, no, [&](const ga::Report& row) {
-      history += history_row(row);
-      write_file_atomically(opt.dir + "/history.csv", history_header() + history);
-      write_tuned(row.best);
-      progress(row);
-    }, opt.stop);
+    const NloptResult r = nlopt_search(
+        space, evaluator, no,
+        [&](const ga::Report& row) {
+          history += history_row(row);
+          write_file_atomically(opt.dir + "/history.csv", history_header() + history);
+          write_tuned(row.best);
+          progress(row);
+        },
+        opt.stop);
     best = r.best;
     out.interrupted = opt.stop && *opt.stop;
     out.generations = int((r.evaluations + tc.population - 1) / tc.population);
@@ -263,10 +274,10 @@ TuneOutcome tune(const Config& config, const TuneOptions& opt) {
     for (const bool tuned : {false, true}) {
       ControllerRun r;
       r.name = std::string(tuned ? "fuzzy_pd_tuned@" : "pd@") + sc.name;
-      const ControlLaw law = tuned ? fuzzy_pd_law(scaling, {best.x[0], best.x[1]},
-                                                  {best.x[2], best.x[3]}, fuzzy->inference,
-                                                  defuzz, fuzzy->torque_limit)
-                                   : make_control_law(pd);
+      const ControlLaw law =
+          tuned ? fuzzy_pd_law(scaling, {best.x[0], best.x[1]}, {best.x[2], best.x[3]},
+                               fuzzy->inference, defuzz, fuzzy->torque_limit)
+                : make_control_law(pd);
       r.result = simulate_mismatched(sc.plant, config.manipulator, *sc.trajectory, law, s);
       rows.push_back(r);
     }

@@ -37,12 +37,12 @@ DynamicsTerms dynamics_terms(const Manipulator& m, const Configuration& c, const
 
   // Velocity-product ("bias") accelerations dN dq: the accelerations when ddq = 0.
   // Second derivative of the closures n_i . (dC_i - dE_i) = 0:
-  //   J_x ddp = J_q ddq - l2 dbeta_i^2 - l3 dphi^2 n_i . u(Phi_i) - l1 dtheta_i^2 cos(beta_i - theta_i)
+  //   J_x ddp = J_q ddq - l2 dbeta_i^2 - l3 dphi^2 n_i . u(Phi_i) - l1 dtheta_i^2 cos(beta_i -
+  //   theta_i)
   Vec3 dbeta, closure_bias;
   for (int i = 0; i < 3; ++i) {
     dbeta(i) = N.distal_angular[i] * dq;
-    closure_bias(i) = -m.l2 * dbeta(i) * dbeta(i) -
-                      m.l3 * dphi * dphi * c.n[i].dot(c.u_Phi[i]) -
+    closure_bias(i) = -m.l2 * dbeta(i) * dbeta(i) - m.l3 * dphi * dphi * c.n[i].dot(c.u_Phi[i]) -
                       m.l1 * dq(i) * dq(i) * c.n[i].dot(c.u_theta[i]);
   }
   const Pose ddp_bias = Jx.inverse() * closure_bias;
@@ -50,8 +50,8 @@ DynamicsTerms dynamics_terms(const Manipulator& m, const Configuration& c, const
 
   for (int i = 0; i < 3; ++i) {
     const Vec2 t = perp(c.n[i]);
-    const Vec2 ddC = ddP_bias - m.l3 * ddp_bias.z() * perp(c.u_Phi[i]) +
-                     m.l3 * dphi * dphi * c.u_Phi[i];
+    const Vec2 ddC =
+        ddP_bias - m.l3 * ddp_bias.z() * perp(c.u_Phi[i]) + m.l3 * dphi * dphi * c.u_Phi[i];
     const Vec2 ddE = -m.l1 * dq(i) * dq(i) * c.u_theta[i];
     const double ddbeta = t.dot(ddC - ddE) / m.l2;
     const Vec2 a = ddE + r2 * ddbeta * t - r2 * dbeta(i) * dbeta(i) * c.n[i];
@@ -86,8 +86,8 @@ double kinetic_energy(const Manipulator& m, const Configuration& c, const Vec3& 
   const Vec2 dP = dp.head<2>();
   const double dphi = dp.z();
   double T = 0.5 * m.platform_mass * dP.squaredNorm() + 0.5 * m.platform_inertia * dphi * dphi;
-  const double Ip = m.proximal.mass * m.proximal.com * m.proximal.com + m.proximal.inertia +
-                    m.motor_inertia;
+  const double Ip =
+      m.proximal.mass * m.proximal.com * m.proximal.com + m.proximal.inertia + m.motor_inertia;
   for (int i = 0; i < 3; ++i) {
     const Vec2 dE = m.l1 * dq(i) * perp(c.u_theta[i]);
     const Vec2 dC = dP - m.l3 * dphi * perp(c.u_Phi[i]);

@@ -87,8 +87,7 @@ std::vector<Pose> forward_kinematics_all(const Manipulator& m, const Vec3& q) {
   double scale = 0.0;
   for (int n = -kDegree; n <= kDegree; ++n) {
     std::complex<double> c = 0.0;
-    for (int k = 0; k < kSamples; ++k)
-      c += H[k] * std::polar(1.0, -2.0 * kPi * n * k / kSamples);
+    for (int k = 0; k < kSamples; ++k) c += H[k] * std::polar(1.0, -2.0 * kPi * n * k / kSamples);
     a[n + kDegree] = c / double(kSamples);
     scale = std::max(scale, std::abs(a[n + kDegree]));
   }

@@ -55,8 +55,7 @@ class SundialsBase : public Integrator {
 
 class ErkIntegrator final : public SundialsBase {
  public:
-  ErkIntegrator(const SimulationSettings& s, RhsFunction f, void* user, double t0,
-                const double* y0)
+  ErkIntegrator(const SimulationSettings& s, RhsFunction f, void* user, double t0, const double* y0)
       : SundialsBase(f, user, y0) {
     mem_ = ERKStepCreate(&SundialsBase::rhs, t0, y_, ctx_);
     if (!mem_) throw std::runtime_error("SUNDIALS: ERKStepCreate failed");
@@ -190,15 +189,17 @@ class Rk4Integrator final : public Integrator {
 
 }  // namespace
 
-std::unique_ptr<Integrator> make_integrator(const SimulationSettings& s, RhsFunction f,
-                                            void* user, double t0, const double* y0) {
+std::unique_ptr<Integrator> make_integrator(const SimulationSettings& s, RhsFunction f, void* user,
+                                            double t0, const double* y0) {
   switch (s.integrator) {
-    case IntegratorKind::Rkf45: return std::make_unique<ErkIntegrator>(s, f, user, t0, y0);
+    case IntegratorKind::Rkf45:
+      return std::make_unique<ErkIntegrator>(s, f, user, t0, y0);
     case IntegratorKind::CvodeAdams:
       return std::make_unique<CvodeIntegrator>(s, false, f, user, t0, y0);
     case IntegratorKind::CvodeBdf:
       return std::make_unique<CvodeIntegrator>(s, true, f, user, t0, y0);
-    case IntegratorKind::Rk4: return std::make_unique<Rk4Integrator>(s.step, f, user, t0);
+    case IntegratorKind::Rk4:
+      return std::make_unique<Rk4Integrator>(s.step, f, user, t0);
   }
   throw std::logic_error("unknown integrator");
 }

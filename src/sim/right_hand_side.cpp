@@ -12,8 +12,7 @@ constexpr double kSingularDeterminant = 1e-6;
 }  // namespace
 
 RightHandSide::RightHandSide(const Manipulator& plant, const Manipulator& model,
-                             const Trajectory& trajectory, const ControlLaw& law,
-                             const Pose& warm)
+                             const Trajectory& trajectory, const ControlLaw& law, const Pose& warm)
     : m_(plant), model_(model), trajectory_(trajectory), law_(law), warm_(warm) {}
 
 void RightHandSide::refuse(double t, const char* why, const Vec3& q, const Pose& p) {

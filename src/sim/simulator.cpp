@@ -17,8 +17,8 @@ std::string format_failure(const RightHandSide::Refusal& r, const std::string& s
   char buf[320];
   std::snprintf(buf, sizeof buf,
                 "%s at t=%.6g s (q=(%.6g, %.6g, %.6g), pose=(%.6g, %.6g, %.6g)); solver: %s",
-                r.why.empty() ? "integration failed" : r.why.c_str(), r.t, r.q(0), r.q(1),
-                r.q(2), r.p(0), r.p(1), r.p(2), solver.c_str());
+                r.why.empty() ? "integration failed" : r.why.c_str(), r.t, r.q(0), r.q(1), r.q(2),
+                r.p(0), r.p(1), r.p(2), solver.c_str());
   return buf;
 }
 
@@ -31,8 +31,8 @@ InitialState rest_at_start(const Manipulator& m, const Trajectory& trajectory) {
   return {ik.q, Vec3::Zero(), s.p};
 }
 
-SimulationResult simulate(const Manipulator& m, const Trajectory& trajectory,
-                          const ControlLaw& law, const SimulationSettings& settings) {
+SimulationResult simulate(const Manipulator& m, const Trajectory& trajectory, const ControlLaw& law,
+                          const SimulationSettings& settings) {
   return simulate(m, trajectory, law, settings, rest_at_start(m, trajectory));
 }
 
@@ -47,8 +47,8 @@ SimulationResult run(const Manipulator& m, const Manipulator& model, const Traje
   const bool hold = settings.control_dt > 0.0;
 
   RightHandSide f(m, model, trajectory, law, initial.p);
-  double y[6] = {initial.q(0), initial.q(1), initial.q(2), initial.dq(0), initial.dq(1),
-                 initial.dq(2)};
+  double y[6] = {initial.q(0),  initial.q(1),  initial.q(2),
+                 initial.dq(0), initial.dq(1), initial.dq(2)};
 
   SimulationResult result;
   if (settings.keep_samples) result.samples.reserve(size_t(T / settings.output_dt) + 2);
@@ -139,9 +139,8 @@ SimulationResult run(const Manipulator& m, const Manipulator& model, const Traje
 
 }  // namespace
 
-SimulationResult simulate(const Manipulator& m, const Trajectory& trajectory,
-                          const ControlLaw& law, const SimulationSettings& settings,
-                          const InitialState& initial) {
+SimulationResult simulate(const Manipulator& m, const Trajectory& trajectory, const ControlLaw& law,
+                          const SimulationSettings& settings, const InitialState& initial) {
   return run(m, m, trajectory, law, settings, initial);
 }
 

@@ -8,8 +8,8 @@ ControlLaw fuzzy_pd_law(FuzzyScaling scaling, Breakpoints error, Breakpoints rat
                         Inference inference, Defuzzifier defuzzifier, double torque_limit) {
   std::array<std::unique_ptr<ActuatorController>, 3> axes;
   for (auto& a : axes)
-    a = std::make_unique<FuzzyPdController>(
-        scaling, make_fuzzy_pd_fis(error, rate, inference, defuzzifier));
+    a = std::make_unique<FuzzyPdController>(scaling,
+                                            make_fuzzy_pd_fis(error, rate, inference, defuzzifier));
   return ControlLaw(std::move(axes), torque_limit, true);
 }
 
@@ -26,8 +26,8 @@ ga::Problem BreakpointProblem::search_space(int bits) const {
 ga::Evaluation BreakpointProblem::evaluate(const ga::Genes& x, const Scenario& s) const {
   SimulationSettings quiet = s.simulation;
   quiet.keep_samples = false;
-  const ControlLaw law = fuzzy_pd_law(scaling, {x[0], x[1]}, {x[2], x[3]}, inference,
-                                      defuzzifier, torque_limit);
+  const ControlLaw law =
+      fuzzy_pd_law(scaling, {x[0], x[1]}, {x[2], x[3]}, inference, defuzzifier, torque_limit);
   const SimulationResult r = simulate_mismatched(s.plant, model, *s.trajectory, law, quiet);
   if (!r.complete) return {1.0, 1.0};
   return {r.metrics.max_e_xy, std::max(0.0, r.metrics.max_abs_tau_all / torque_bound - 1.0)};

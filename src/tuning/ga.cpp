@@ -132,7 +132,8 @@ void GeneticAlgorithm::advance(State& s, Evaluator& evaluator) const {
   // selection: one random start, parents at equal steps along the expectations' line.
   std::vector<double> expectation(order.size());
   double total = 0.0;
-  for (size_t r = 0; r < order.size(); ++r) total += expectation[r] = 1.0 / std::sqrt(double(r + 1));
+  for (size_t r = 0; r < order.size(); ++r)
+    total += expectation[r] = 1.0 / std::sqrt(double(r + 1));
   std::vector<size_t> parents;
   const double stride = total / n_parents;
   double mark = rng.uniform() * stride, cumulative = 0.0;
@@ -187,7 +188,8 @@ void GeneticAlgorithm::advance(State& s, Evaluator& evaluator) const {
     Genes child = parent;
     for (double t = length; t > 1e-9; t *= 0.5) {
       Genes c(n);
-      for (size_t i = 0; i < n; ++i) c[i] = parent[i] + t * d[i] * (problem_.upper[i] - problem_.lower[i]);
+      for (size_t i = 0; i < n; ++i)
+        c[i] = parent[i] + t * d[i] * (problem_.upper[i] - problem_.lower[i]);
       c = quantise(c);
       if (problem_.feasible(c)) {
         child = c;
@@ -265,8 +267,7 @@ std::string serialise(const State& s) {
     << s.generation << " " << s.evaluations << " " << hex(s.penalty) << " " << hex(s.step) << " "
     << s.stall << " " << hex(s.best_score) << "\n"
     << s.rng[0] << " " << s.rng[1] << " " << s.rng[2] << " " << s.rng[3] << "\n"
-    << s.population.size() << " " << (s.population.empty() ? 0 : s.population[0].x.size())
-    << "\n";
+    << s.population.size() << " " << (s.population.empty() ? 0 : s.population[0].x.size()) << "\n";
   for (const Individual& i : s.population) {
     for (double v : i.x) o << hex(v) << " ";
     o << hex(i.e.objective) << " " << hex(i.e.violation) << "\n";

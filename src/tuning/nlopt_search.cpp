@@ -1,9 +1,8 @@
 #include "rrr/tuning/nlopt_search.hpp"
 
-#include <nlopt.hpp>
-
 #include <limits>
 #include <map>
+#include <nlopt.hpp>
 #include <stdexcept>
 
 namespace rrr {
@@ -12,9 +11,8 @@ namespace {
 
 const std::map<std::string, nlopt::algorithm>& algorithms() {
   static const std::map<std::string, nlopt::algorithm> a = {
-      {"isres", nlopt::GN_ISRES},      {"esch", nlopt::GN_ESCH},
-      {"crs2", nlopt::GN_CRS2_LM},     {"direct-l", nlopt::GN_DIRECT_L},
-      {"direct", nlopt::GN_DIRECT},    {"mlsl", nlopt::G_MLSL_LDS}};
+      {"isres", nlopt::GN_ISRES},       {"esch", nlopt::GN_ESCH},     {"crs2", nlopt::GN_CRS2_LM},
+      {"direct-l", nlopt::GN_DIRECT_L}, {"direct", nlopt::GN_DIRECT}, {"mlsl", nlopt::G_MLSL_LDS}};
   return a;
 }
 
@@ -74,7 +72,8 @@ struct Search {
     ga::Report r;
     r.generation = int((evaluations + options.population - 1) / options.population);
     r.evaluations = evaluations;
-    r.best_fitness = best.e.objective + (best.e.violation > 0.0 ? options.penalty * best.e.violation : 0.0);
+    r.best_fitness =
+        best.e.objective + (best.e.violation > 0.0 ? options.penalty * best.e.violation : 0.0);
     r.mean_fitness = batch_sum / batch_size;
     r.best = best.x;
     r.feasible_fraction = double(batch_feasible) / batch_size;
@@ -115,14 +114,22 @@ double linear_constraint(const std::vector<double>& x, std::vector<double>&, voi
 
 const char* describe(nlopt::result r) {
   switch (r) {
-    case nlopt::SUCCESS: return "success";
-    case nlopt::STOPVAL_REACHED: return "stopval reached";
-    case nlopt::FTOL_REACHED: return "ftol reached";
-    case nlopt::XTOL_REACHED: return "xtol reached";
-    case nlopt::MAXEVAL_REACHED: return "evaluation budget reached";
-    case nlopt::MAXTIME_REACHED: return "time budget reached";
-    case nlopt::FORCED_STOP: return "stopped";
-    default: return "failed";
+    case nlopt::SUCCESS:
+      return "success";
+    case nlopt::STOPVAL_REACHED:
+      return "stopval reached";
+    case nlopt::FTOL_REACHED:
+      return "ftol reached";
+    case nlopt::XTOL_REACHED:
+      return "xtol reached";
+    case nlopt::MAXEVAL_REACHED:
+      return "evaluation budget reached";
+    case nlopt::MAXTIME_REACHED:
+      return "time budget reached";
+    case nlopt::FORCED_STOP:
+      return "stopped";
+    default:
+      return "failed";
   }
 }
 
@@ -167,14 +174,17 @@ nlopt::result run(Search& s, nlopt::algorithm a, std::vector<double>& x, long bu
 
 }  // namespace
 
-bool is_nlopt_algorithm(const std::string& name) { return algorithms().count(name) > 0; }
+bool is_nlopt_algorithm(const std::string& name) {
+  return algorithms().count(name) > 0;
+}
 
 NloptResult nlopt_search(const ga::Problem& problem, ga::Evaluator& evaluator,
                          const NloptOptions& options,
                          const std::function<void(const ga::Report&)>& on_report,
                          const std::atomic<bool>* stop) {
   const auto it = algorithms().find(options.algorithm);
-  if (it == algorithms().end()) throw std::invalid_argument("unknown NLopt algorithm " + options.algorithm);
+  if (it == algorithms().end())
+    throw std::invalid_argument("unknown NLopt algorithm " + options.algorithm);
   nlopt::srand(options.seed);
   Search s(problem, evaluator, options, on_report, stop);
   std::vector<LinearData> linear;
@@ -183,7 +193,8 @@ NloptResult nlopt_search(const ga::Problem& problem, ga::Evaluator& evaluator,
   // the breakpoint problem's unit interval.
   std::vector<double> x(problem.dimension());
   for (size_t i = 0; i < x.size(); ++i)
-    x[i] = problem.lower[i] + (problem.upper[i] - problem.lower[i]) * (i % 2 == 0 ? 1.0 / 3.0 : 2.0 / 3.0);
+    x[i] = problem.lower[i] +
+           (problem.upper[i] - problem.lower[i]) * (i % 2 == 0 ? 1.0 / 3.0 : 2.0 / 3.0);
   nlopt::result r = run(s, it->second, x, options.budget, linear);
   if (options.polish != "none" && !(stop && *stop) && s.have_best) {
     std::vector<double> y = s.best.x;

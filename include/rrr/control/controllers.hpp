@@ -44,9 +44,9 @@ class PdController final : public ActuatorController {
 
 /// Scaling factors of the direct-action fuzzy PD.
 struct FuzzyScaling {
-  double se = 10.0;   ///< S_e [1/rad]
-  double sce = 1.0;   ///< S_ce [s/rad]
-  double su = 2.0;    ///< S_u [N m]
+  double se = 10.0;  ///< S_e [1/rad]
+  double sce = 1.0;  ///< S_ce [s/rad]
+  double su = 2.0;   ///< S_u [N m]
 };
 
 /// Direct-action fuzzy PD: e_hat = clamp(S_e e), de_hat = clamp(S_ce de), tau = S_u FIS(...).

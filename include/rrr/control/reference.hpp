@@ -30,10 +30,10 @@ constexpr double kSingularityWarning = 0.1;
 
 struct TrajectoryCheck {
   bool ok = true;
-  double t = 0.0;        ///< where it first fails
+  double t = 0.0;  ///< where it first fails
   Pose p = Pose::Zero();
-  std::string reason;    ///< "leg 2 out of reach", "type I singularity (...)", ...
-  double min_type1 = 1.0;   ///< over the checked samples
+  std::string reason;      ///< "leg 2 out of reach", "type I singularity (...)", ...
+  double min_type1 = 1.0;  ///< over the checked samples
   double min_abs_type2 = 0.0;
 };
 

@@ -85,7 +85,7 @@ struct TuningConfig {
   double torque_bound = 0.0;    ///< when not torque_bound_pd [N m]
   int seed = 1;
   int threads = 0;
-  int stall_generations = 50;  ///< the GA stops when its best has not improved for this many
+  int stall_generations = 50;   ///< the GA stops when its best has not improved for this many
   std::string polish = "none";  ///< NLopt algorithms: none | cobyla | bobyqa local polish
   std::vector<ScenarioConfig> scenarios;
   MonteCarloConfig monte_carlo;
@@ -114,8 +114,8 @@ class ConfigError : public std::runtime_error {
 /// Parses a config text. `source` names it in messages, `base_dir` resolves relative file
 /// paths; each override "a.b.0.c=VALUE" replaces one value (VALUE is read as YAML) before
 /// validation, and errors in it are reported against "--set a.b.0.c".
-Config parse_config(const std::string& text, const std::string& source,
-                    const std::string& base_dir, const std::vector<std::string>& overrides);
+Config parse_config(const std::string& text, const std::string& source, const std::string& base_dir,
+                    const std::vector<std::string>& overrides);
 
 /// Reads and parses a file (base_dir = its directory).
 Config load_config_file(const std::string& path, const std::vector<std::string>& overrides);

@@ -13,7 +13,7 @@ namespace rrr {
 struct TuneOptions {
   std::string dir = "results/tune";
   bool resume = false;
-  bool progress = false;                ///< a progress line on stderr
+  bool progress = false;                    ///< a progress line on stderr
   const std::atomic<bool>* stop = nullptr;  ///< set by SIGINT/SIGTERM: end at a generation boundary
 };
 
@@ -21,10 +21,10 @@ struct TuneOutcome {
   bool worker = false;  ///< an MPI rank other than 0: it evaluated, rank 0 reports
   bool interrupted = false;
   int generations = 0;
-  long evaluations = 0;   ///< candidates evaluated
-  long simulations = 0;   ///< simulations actually run (the rest came from the cache)
+  long evaluations = 0;  ///< candidates evaluated
+  long simulations = 0;  ///< simulations actually run (the rest came from the cache)
   double wall_s = 0.0;
-  std::string table;      ///< the summary as a printable table
+  std::string table;  ///< the summary as a printable table
 };
 
 /// Runs both levels on config (its tuning section names the fuzzy_pd controller) and writes

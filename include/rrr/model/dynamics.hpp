@@ -10,9 +10,9 @@ namespace rrr {
 /// grouped by body; "angular" rows give a body's angular rate, "com" rows its centre of mass
 /// velocity. The proximal links turn about fixed axes, so their map is diagonal (dtheta_i).
 struct TwistMap {
-  Mat3 K;                                  ///< platform twist dp = K dq, K = J_x^-1 J_q
-  std::array<RowVec3, 3> distal_angular;   ///< dbeta_i = distal_angular[i] dq
-  std::array<Mat23, 3> distal_com;         ///< v_i = distal_com[i] dq
+  Mat3 K;                                 ///< platform twist dp = K dq, K = J_x^-1 J_q
+  std::array<RowVec3, 3> distal_angular;  ///< dbeta_i = distal_angular[i] dq
+  std::array<Mat23, 3> distal_com;        ///< v_i = distal_com[i] dq
   Mat23 platform_com() const { return K.topRows<2>(); }
   RowVec3 platform_angular() const { return K.row(2); }
 };
@@ -29,8 +29,7 @@ struct DynamicsTerms {
 DynamicsTerms dynamics_terms(const Manipulator& m, const Configuration& c, const Vec3& dq);
 
 /// Direct dynamics: ddq = M^-1 (tau - C dq - G - b_m dq).
-Vec3 direct_dynamics(const Manipulator& m, const DynamicsTerms& d, const Vec3& dq,
-                     const Vec3& tau);
+Vec3 direct_dynamics(const Manipulator& m, const DynamicsTerms& d, const Vec3& dq, const Vec3& tau);
 /// Inverse dynamics: tau = M ddq + C dq + G + b_m dq.
 Vec3 inverse_dynamics(const Manipulator& m, const DynamicsTerms& d, const Vec3& dq,
                       const Vec3& ddq);

@@ -16,10 +16,10 @@ struct LinkInertia {
 };
 
 struct Manipulator {
-  double base_side = 1.0;  ///< b: side of the base triangle O_1 O_2 O_3 [m]
-  double l1 = 0.4;         ///< proximal link length [m]
-  double l2 = 0.4;         ///< distal link length [m]
-  double l3 = 0.2;         ///< platform centre to platform joint [m]
+  double base_side = 1.0;                     ///< b: side of the base triangle O_1 O_2 O_3 [m]
+  double l1 = 0.4;                            ///< proximal link length [m]
+  double l2 = 0.4;                            ///< distal link length [m]
+  double l3 = 0.2;                            ///< platform centre to platform joint [m]
   std::array<int, 3> working_modes{1, 1, 1};  ///< sigma_i in {+1, -1}
   LinkInertia proximal;                       ///< m1, r1, I1
   LinkInertia distal;                         ///< m2, r2, I2
@@ -32,9 +32,12 @@ struct Manipulator {
   /// Motor point O_i (i = 0, 1, 2): (0, 0), (b, 0), (b/2, b sqrt(3)/2).
   Vec2 base_point(int i) const {
     switch (i) {
-      case 0: return {0.0, 0.0};
-      case 1: return {base_side, 0.0};
-      default: return {0.5 * base_side, 0.5 * std::sqrt(3.0) * base_side};
+      case 0:
+        return {0.0, 0.0};
+      case 1:
+        return {base_side, 0.0};
+      default:
+        return {0.5 * base_side, 0.5 * std::sqrt(3.0) * base_side};
     }
   }
 };

@@ -22,13 +22,21 @@ using Pose = Eigen::Vector3d;
 constexpr double kPi = 3.14159265358979323846;
 
 /// u(a) = (cos a, sin a).
-inline Vec2 u(double a) { return {std::cos(a), std::sin(a)}; }
+inline Vec2 u(double a) {
+  return {std::cos(a), std::sin(a)};
+}
 /// u'(a) = du/da = (-sin a, cos a).
-inline Vec2 u_prime(double a) { return {-std::sin(a), std::cos(a)}; }
+inline Vec2 u_prime(double a) {
+  return {-std::sin(a), std::cos(a)};
+}
 /// The vector turned by +90 degrees: perp(u(a)) = u'(a).
-inline Vec2 perp(const Vec2& v) { return {-v.y(), v.x()}; }
+inline Vec2 perp(const Vec2& v) {
+  return {-v.y(), v.x()};
+}
 /// The 2D cross product a x b = |a||b| sin(angle from a to b).
-inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+inline double cross(const Vec2& a, const Vec2& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 /// Wraps an angle to (-pi, pi].
 inline double wrap_angle(double a) {
   double w = std::remainder(a, 2.0 * kPi);

@@ -7,8 +7,8 @@
 namespace rrr {
 
 struct RunMetrics {
-  double max_e_xy = 0.0;  ///< max |P_d - P| [m]
-  double rms_e_xy = 0.0;  ///< RMS of |P_d - P| over the samples [m]
+  double max_e_xy = 0.0;            ///< max |P_d - P| [m]
+  double rms_e_xy = 0.0;            ///< RMS of |P_d - P| over the samples [m]
   Vec3 max_abs_e_q = Vec3::Zero();  ///< per actuator max |e_i| [rad]
   Vec3 max_abs_tau = Vec3::Zero();  ///< per motor max |tau_i| [N m]
   double max_abs_tau_all = 0.0;     ///< over all motors [N m]

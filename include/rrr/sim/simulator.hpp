@@ -23,14 +23,14 @@ enum class IntegratorKind {
 
 struct SimulationSettings {
   IntegratorKind integrator = IntegratorKind::Rkf45;
-  double rtol = 1e-8;        ///< relative tolerance (adaptive integrators)
-  double atol = 1e-10;       ///< absolute tolerance (adaptive integrators)
-  double step = 1e-4;        ///< rk4's step [s] (shortened to land on output and control times)
-  double max_step = 5e-3;    ///< adaptive integrators' largest step [s]
+  double rtol = 1e-8;          ///< relative tolerance (adaptive integrators)
+  double atol = 1e-10;         ///< absolute tolerance (adaptive integrators)
+  double step = 1e-4;          ///< rk4's step [s] (shortened to land on output and control times)
+  double max_step = 5e-3;      ///< adaptive integrators' largest step [s]
   double initial_step = 1e-5;  ///< adaptive integrators' first step [s] (model.md section 5)
-  double output_dt = 1e-3;   ///< sampling of the output [s]
-  double control_dt = 0.0;   ///< 0 = continuous control; > 0 = zero-order hold period [s]
-  bool keep_samples = true;  ///< false: only the metrics (tuning), no rows, no energies
+  double output_dt = 1e-3;     ///< sampling of the output [s]
+  double control_dt = 0.0;     ///< 0 = continuous control; > 0 = zero-order hold period [s]
+  bool keep_samples = true;    ///< false: only the metrics (tuning), no rows, no energies
   /// When set (by SIGINT/SIGTERM), the run stops at the next output sample, incomplete.
   const std::atomic<bool>* stop = nullptr;
 };
@@ -55,11 +55,10 @@ InitialState rest_at_start(const Manipulator& m, const Trajectory& trajectory);
 
 /// Simulates [0, trajectory.duration()]. The trajectory must have been checked
 /// (check_trajectory); a failure during the run is reported in the result, not thrown.
-SimulationResult simulate(const Manipulator& m, const Trajectory& trajectory,
-                          const ControlLaw& law, const SimulationSettings& settings,
-                          const InitialState& initial);
-SimulationResult simulate(const Manipulator& m, const Trajectory& trajectory,
-                          const ControlLaw& law, const SimulationSettings& settings);
+SimulationResult simulate(const Manipulator& m, const Trajectory& trajectory, const ControlLaw& law,
+                          const SimulationSettings& settings, const InitialState& initial);
+SimulationResult simulate(const Manipulator& m, const Trajectory& trajectory, const ControlLaw& law,
+                          const SimulationSettings& settings);
 
 /// A plant that differs from the controller's model (a robustness scenario: a payload, link
 /// errors): the desired joints come from the model's inverse kinematics, the motion from the

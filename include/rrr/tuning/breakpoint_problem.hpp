@@ -15,7 +15,7 @@ struct BreakpointProblem {
   const Manipulator& model;         ///< the controller's (nominal) model
   std::vector<Scenario> scenarios;  ///< the nominal case first; robust tuning adds more
   bool mean_fitness = false;        ///< false: the worst case over the scenarios
-  FuzzyScaling scaling;  ///< from level 1
+  FuzzyScaling scaling;             ///< from level 1
   Inference inference = Inference::MinMax;
   Defuzzifier defuzzifier;
   double torque_limit = 0.0;

@@ -48,7 +48,7 @@ struct Options {
   int bits = 0;                  ///< > 0: genes on the grid k 2^-bits
   double penalty_initial = 10.0;
   double penalty_factor = 100.0;
-  int stall_generations = 50;    ///< stop when the best has not improved for this many
+  int stall_generations = 50;  ///< stop when the best has not improved for this many
   double stall_tolerance = 1e-12;
   uint64_t seed = 1;
 };
@@ -62,10 +62,10 @@ struct Individual {
 struct State {
   int generation = 0;
   long evaluations = 0;
-  double penalty = 10.0;   ///< weight of the constraint violation in the fitness
-  double step = 1.0;       ///< adaptive-feasible mutation's step, relative to the bounds
-  int stall = 0;           ///< generations without improvement of the best
-  double best_score = 0.0; ///< best penalised fitness so far
+  double penalty = 10.0;    ///< weight of the constraint violation in the fitness
+  double step = 1.0;        ///< adaptive-feasible mutation's step, relative to the bounds
+  int stall = 0;            ///< generations without improvement of the best
+  double best_score = 0.0;  ///< best penalised fitness so far
   uint64_t rng[4] = {0, 0, 0, 0};
   std::vector<Individual> population;
 };
