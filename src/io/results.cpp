@@ -26,21 +26,36 @@ void prepare_output_dir(const std::string& dir) {
   fs::remove(probe, ec);
 }
 
-void write_file_atomically(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << content;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw OutputError(path + ": cannot write (" + std::strerror(errno) + ")");
-    }
+namespace {
+
+std::string temporary_name(const std::string& path) {
+  return path + ".tmp-" + std::to_string(::getpid());
+}
+
+/// Writes content to the temporary name of path; returns that name.
+std::string write_temporary(const std::string& path, const std::string& content) {
+  const std::string tmp = temporary_name(path);
+  std::ofstream out(tmp, std::ios::binary);
+  out << content;
+  out.flush();
+  if (!out) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw OutputError(path + ": cannot write (" + std::strerror(errno) + ")");
   }
+  return tmp;
+}
+
+void rename_into_place(const std::string& tmp, const std::string& path) {
   std::error_code ec;
   fs::rename(tmp, path, ec);
   if (ec) throw OutputError(path + ": cannot rename into place (" + ec.message() + ")");
+}
+
+}  // namespace
+
+void write_file_atomically(const std::string& path, const std::string& content) {
+  rename_into_place(write_temporary(path, content), path);
 }
 
 namespace {
@@ -200,6 +215,12 @@ std::string summary_json(const std::vector<ControllerRun>& runs, const std::stri
 
 void write_run_files(const std::string& dir, const Config& resolved,
                      const std::vector<ControllerRun>& runs) {
+  // Every file is written under a temporary name first and all are renamed at the end, so
+  // that an existing result folder changes from old to new files within a few renames.
+  std::vector<std::pair<std::string, std::string>> staged;  // temporary, final
+  auto stage = [&](const std::string& path, const std::string& content) {
+    staged.emplace_back(write_temporary(path, content), path);
+  };
   for (const ControllerRun& c : runs) {
     const std::string sub = dir + "/" + c.name;
     std::error_code ec;
@@ -208,13 +229,14 @@ void write_run_files(const std::string& dir, const Config& resolved,
     bool fuzzy = false;  // the controller of "name" or "name@scenario"
     for (const auto& k : resolved.controllers)
       if (k.name == c.name.substr(0, c.name.find('@'))) fuzzy = k.type == "fuzzy_pd";
-    write_file_atomically(sub + "/trajectory.csv", trajectory_csv(c.result));
-    write_file_atomically(sub + "/torques.csv", torques_csv(c.result, fuzzy));
+    stage(sub + "/trajectory.csv", trajectory_csv(c.result));
+    stage(sub + "/torques.csv", torques_csv(c.result, fuzzy));
   }
   const std::string yaml = resolved_config_yaml(resolved);
-  write_file_atomically(dir + "/config.yaml", yaml);
-  write_file_atomically(dir + "/summary.json", summary_json(runs, yaml));
-  write_file_atomically(dir + "/summary.csv", summary_csv(runs));
+  stage(dir + "/config.yaml", yaml);
+  stage(dir + "/summary.json", summary_json(runs, yaml));
+  stage(dir + "/summary.csv", summary_csv(runs));
+  for (const auto& [tmp, path] : staged) rename_into_place(tmp, path);
 }
 
 }  // namespace rrr
