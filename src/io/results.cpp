@@ -219,7 +219,13 @@ void write_run_files(const std::string& dir, const Config& resolved,
   // that an existing result folder changes from old to new files within a few renames.
   std::vector<std::pair<std::string, std::string>> staged;  // temporary, final
   auto stage = [&](const std::string& path, const std::string& content) {
-    staged.emplace_back(write_temporary(path, content), path);
+    try {
+      staged.emplace_back(write_temporary(path, content), path);
+    } catch (...) {  // a full disk: leave no temporary files behind
+      std::error_code ec;
+      for (const auto& done : staged) fs::remove(done.first, ec);
+      throw;
+    }
   };
   for (const ControllerRun& c : runs) {
     const std::string sub = dir + "/" + c.name;
