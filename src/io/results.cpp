@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -60,15 +61,18 @@ void write_file_atomically(const std::string& path, const std::string& content) 
 
 namespace {
 
-/// Appends comma-separated numbers at 15 significant digits (well past the 1e-6 the files
-/// are compared at, and stable from run to run).
+/// Appends comma-separated numbers, each the shortest text that reads back to the same
+/// double (std::to_chars: exact, and several times faster than printf, which dominated the
+/// cost of writing a run).
 struct Row {
   std::string& out;
   bool first = true;
   void operator()(double v) {
     char buf[32];
-    const int n = std::snprintf(buf, sizeof buf, first ? "%.15g" : ",%.15g", v);
-    out.append(buf, size_t(n));
+    char* p = buf;
+    if (!first) *p++ = ',';
+    p = std::to_chars(p, buf + sizeof buf, v).ptr;
+    out.append(buf, size_t(p - buf));
     first = false;
   }
   void vec(const Vec3& v) {
