@@ -15,17 +15,23 @@ namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
+// AddressSanitizer brings its own operator new and checks that allocations and releases
+// pair up; there the counting replacement stays out and the tests below say so.
+#if defined(__SANITIZE_ADDRESS__)
+#define RRR_COUNTING_NEW 0
+#else
+#define RRR_COUNTING_NEW 1
 void* operator new(std::size_t n) {
   ++g_allocations;
   if (void* p = std::malloc(n ? n : 1)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#endif
 
 using namespace rrr;
 
@@ -47,6 +53,10 @@ long allocations_of(F&& f) {
 }  // namespace
 
 TEST_CASE("The right-hand side and the controllers allocate nothing", "[allocation]") {
+  if (!RRR_COUNTING_NEW) {
+    WARN("sanitizer build: allocations are counted in the plain build only");
+    return;
+  }
   // The counter sees allocations (else this test could not fail).
   REQUIRE(allocations_of([] { benchmark_sink(new std::vector<int>(10)); }) == 2);
   const Config c = load_default_config({});
@@ -68,6 +78,10 @@ TEST_CASE("The right-hand side and the controllers allocate nothing", "[allocati
 }
 
 TEST_CASE("A simulation's allocations do not grow with its length", "[allocation]") {
+  if (!RRR_COUNTING_NEW) {
+    WARN("sanitizer build: allocations are counted in the plain build only");
+    return;
+  }
   // Set-up (SUNDIALS' memory, the integrator) allocates; the steps must not. Without kept
   // samples, a run 4 times longer makes exactly as many allocations.
   for (const char* integrator : {"rkf45", "cvode-bdf", "rk4"}) {
