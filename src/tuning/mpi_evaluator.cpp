@@ -90,7 +90,10 @@ std::vector<ga::Evaluation> MpiEvaluator::evaluate(const std::vector<ga::Genes>&
     if (next < xs.size()) send_chunk(st.MPI_SOURCE);
     return true;
   };
-  for (int r = 1; r < size && next < xs.size(); ++r) send_chunk(r);
+  // Two chunks in flight per rank: while it works on one, the next waits in its queue, so it
+  // never idles while rank 0 is busy with its own chunk.
+  for (int round = 0; round < 2; ++round)
+    for (int r = 1; r < size && next < xs.size(); ++r) send_chunk(r);
   while (next < xs.size() || outstanding > 0) {
     if (next < xs.size()) {  // rank 0 works too, a chunk at a time
       const size_t a = next, b = std::min(xs.size(), next + chunk);
