@@ -7,6 +7,7 @@
 #include "rrr/io/config.hpp"
 #include "rrr/io/csv.hpp"
 #include "rrr/io/factory.hpp"
+#include "rrr/io/runner.hpp"
 #include "rrr/io/tuner.hpp"
 #include "rrr/tuning/breakpoint_problem.hpp"
 #include "rrr/tuning/nlopt_search.hpp"
@@ -116,7 +117,9 @@ TEST_CASE("The tuned fuzzy PD beats the uniform LLFLC within the PD's torque", "
   // tuned.yaml reproduces the tuned row when run.
   const Config c = load_config_file(t.dir + "/tuned.yaml", {});
   CHECK(c.controllers[1].scaling_auto == false);
-  CHECK(c.controllers[1].error.s1 > 0.0);
+  const ControllerRun again = run_controller(c, c.controllers[1]);
+  CHECK(again.result.metrics.max_e_xy == num(4, 1));
+  CHECK(again.result.metrics.max_abs_tau_all == num(4, 9));
 }
 
 TEST_CASE("Each NLopt algorithm finds a known constrained optimum", "[tuning]") {
