@@ -13,7 +13,8 @@ namespace fs = std::filesystem;
 
 TEST_CASE("Every fuzzing regression input is refused or read, quickly", "[regressions]") {
   int n = 0;
-  for (const auto& entry : fs::directory_iterator(std::string(RRR_SOURCE_DIR) + "/tests/fuzz/regressions")) {
+  for (const auto& entry :
+       fs::directory_iterator(std::string(RRR_SOURCE_DIR) + "/tests/fuzz/regressions")) {
     const std::string path = entry.path().string();
     if (entry.path().filename().string()[0] == '.') continue;
     INFO(path);

@@ -662,30 +662,23 @@ Config parse_config(const std::string& text, const std::string& source, const st
   if (!r.errors.empty()) throw ConfigError(r.errors);
 
   // The start pose must close the loops, and the whole path stay reachable and regular.
-  const auto trajectory = make_trajectory(c.trajectory);
-  const TrajectoryCheck check = check_trajectory(
-      c.manipulator, *trajectory, std::min(c.simulation.output_dt, c.trajectory.duration / 1000.0));
-  if (!check.ok) {
+  auto check_path = [&](const TrajectoryConfig& tc, const YAML::Node& node,
+                        const std::string& path) {
+    const auto t = make_trajectory(tc);
+    const TrajectoryCheck ck =
+        check_trajectory(c.manipulator, *t, std::min(c.simulation.output_dt, tc.duration / 1000.0));
+    if (ck.ok) return true;
     char buf[200];
-    std::snprintf(buf, sizeof buf, "at t=%.6g s, pose (%.6g, %.6g, %.6g): ", check.t, check.p(0),
-                  check.p(1), check.p(2));
-    r.fail(top.get("trajectory"), "trajectory", buf + check.reason);
-    throw ConfigError(r.errors);
-  }
-  for (size_t k = 0; k < c.tuning.scenarios.size(); ++k) {
-    const ScenarioConfig& sc = c.tuning.scenarios[k];
-    if (!sc.own_trajectory) continue;
-    const auto t = make_trajectory(sc.trajectory);
-    const TrajectoryCheck ck = check_trajectory(
-        c.manipulator, *t, std::min(c.simulation.output_dt, sc.trajectory.duration / 1000.0));
-    if (!ck.ok) {
-      char buf[200];
-      std::snprintf(buf, sizeof buf, "at t=%.6g s, pose (%.6g, %.6g, %.6g): ", ck.t, ck.p(0),
-                    ck.p(1), ck.p(2));
-      r.fail(top.get("tuning")["scenarios"][k]["trajectory"],
-             "tuning.scenarios." + std::to_string(k) + ".trajectory", buf + ck.reason);
-    }
-  }
+    std::snprintf(buf, sizeof buf, "at t=%.6g s, pose (%.6g, %.6g, %.6g): ", ck.t, ck.p(0), ck.p(1),
+                  ck.p(2));
+    r.fail(node, path, buf + ck.reason);
+    return false;
+  };
+  if (!check_path(c.trajectory, top.get("trajectory"), "trajectory")) throw ConfigError(r.errors);
+  for (size_t k = 0; k < c.tuning.scenarios.size(); ++k)
+    if (c.tuning.scenarios[k].own_trajectory)
+      check_path(c.tuning.scenarios[k].trajectory, top.get("tuning")["scenarios"][k]["trajectory"],
+                 "tuning.scenarios." + std::to_string(k) + ".trajectory");
   if (!r.errors.empty()) throw ConfigError(r.errors);
   return c;
 }
