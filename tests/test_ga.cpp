@@ -96,7 +96,8 @@ TEST_CASE("Quantised genes stay on the 2^-bits grid", "[ga]") {
   CHECK(best.x[1] == 45.0 / 64.0);
 }
 
-TEST_CASE("Same seed, same run; a resumed run equals an uninterrupted one", "[ga]") {
+TEST_CASE("The same seed gives the same run, and a resumed run equals an uninterrupted one",
+          "[ga]") {
   auto f = [](const Genes& x) {
     return Evaluation{std::pow(x[0] - 0.2, 2) + std::abs(x[1] + 0.4) + std::sin(5 * x[0] * x[1]),
                       std::max(0.0, x[0] + x[1] - 0.5)};
