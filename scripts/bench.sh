@@ -7,6 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 repeats=${1:-5}
 ./scripts/setup.sh >/dev/null
+[[ -x /usr/bin/time ]] || apt-get install -y -q time >/dev/null  # GNU time, for peak memory
 bin=build/rrr-sim
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
