@@ -2,7 +2,9 @@
 #include <fstream>
 
 #include "config_faults.hpp"
+#include "rrr/control/reference.hpp"
 #include "rrr/io/config.hpp"
+#include "rrr/io/csv.hpp"
 #include "support.hpp"
 
 using namespace rrr;
@@ -136,4 +138,20 @@ TEST_CASE("Every shipped config loads", "[config]") {
     const Config c = load_config_file(entry.path().string(), {});
     CHECK(!c.controllers.empty());
   }
+}
+
+TEST_CASE("A path near a singularity loads with a warning", "[config]") {
+  CHECK(load_default_config({}).warnings.empty());  // the paper's circle keeps 0.65 and 2.0
+  // Towards x = 1.5 the line meets a singularity; end it a little before the refusal.
+  const Manipulator m;
+  const LineTrajectory far(1.0, Pose(0.5, 0.29, 0.0), Pose(1.5, 0.29, 0.0));
+  const TrajectoryCheck refused = check_trajectory(m, far, 1e-3);
+  REQUIRE_FALSE(refused.ok);
+  const Pose end = far.at(refused.t - 2e-3).p;
+  const Config c =
+      load_default_config({"trajectory={type: line, duration: 1, from: [0.5, 0.29, 0], to: [" +
+                           format_number(end(0)) + ", " + format_number(end(1)) + ", 0]}"});
+  REQUIRE(c.warnings.size() == 1);
+  CHECK(c.warnings[0].rfind("trajectory comes near a singularity (min |sin(beta_i - theta_i)| = ",
+                            0) == 0);
 }

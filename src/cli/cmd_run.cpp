@@ -3,8 +3,6 @@
 
 #include "commands.hpp"
 #include "interrupt.hpp"
-#include "rrr/control/reference.hpp"
-#include "rrr/io/factory.hpp"
 #include "rrr/io/runner.hpp"
 
 namespace rrr::cli {
@@ -71,14 +69,7 @@ void setup_run(CLI::App& app, Action& action) {
       if (config.controllers.empty())
         throw ConfigError({(opt->config.empty() ? std::string("<embedded>") : opt->config) +
                            ": controllers: the config lists no controller to run"});
-      const auto trajectory = make_trajectory(config.trajectory);
-      const TrajectoryCheck check =
-          check_trajectory(config.manipulator, *trajectory, config.simulation.output_dt);
-      if (check.min_type1 < kSingularityWarning || check.min_abs_type2 < kSingularityWarning)
-        std::fprintf(stderr,
-                     "warning: the trajectory comes near a singularity (min |sin(beta_i - "
-                     "theta_i)| = %.3g, min |det J_x| / l3 = %.3g)\n",
-                     check.min_type1, check.min_abs_type2);
+      for (const std::string& w : config.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
       const std::string dir = opt->dir.empty() ? config.output_dir : opt->dir;
       prepare_output_dir(dir);
       config.simulation.stop = &interrupt_flag();

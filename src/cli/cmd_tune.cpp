@@ -52,6 +52,7 @@ void setup_tune(CLI::App& app, Action& action) {
         sets.push_back("tuning.generations=" + std::to_string(opt->generations));
       if (!opt->algorithm.empty()) sets.push_back("tuning.algorithm=" + opt->algorithm);
       const Config config = load(opt->config, sets);
+      for (const std::string& w : config.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
       TuneOptions t;
       t.dir = opt->dir.empty() ? "results/tune" : opt->dir;
       t.resume = opt->resume;

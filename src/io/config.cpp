@@ -667,7 +667,17 @@ Config parse_config(const std::string& text, const std::string& source, const st
     const auto t = make_trajectory(tc);
     const TrajectoryCheck ck =
         check_trajectory(c.manipulator, *t, std::min(c.simulation.output_dt, tc.duration / 1000.0));
-    if (ck.ok) return true;
+    if (ck.ok) {
+      if (ck.min_type1 < kSingularityWarning || ck.min_abs_type2 < kSingularityWarning) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+                      " comes near a singularity (min |sin(beta_i - theta_i)| = %.3g, "
+                      "min |det J_x| / l3 = %.3g)",
+                      ck.min_type1, ck.min_abs_type2);
+        c.warnings.push_back(path + buf);
+      }
+      return true;
+    }
     char buf[200];
     std::snprintf(buf, sizeof buf, "at t=%.6g s, pose (%.6g, %.6g, %.6g): ", ck.t, ck.p(0), ck.p(1),
                   ck.p(2));

@@ -43,10 +43,23 @@ std::vector<Scenario> make_scenarios(const Config& c) {
   return out;
 }
 
+ControllerConfig level1_pd(const ControllerConfig& fuzzy) {
+  ControllerConfig pd;
+  pd.name = "pd";
+  pd.type = "pd";
+  pd.kp = fuzzy.kp;
+  pd.kd = fuzzy.kd;
+  pd.torque_limit = fuzzy.torque_limit;
+  return pd;
+}
+
+Defuzzifier defuzzifier_of(const ControllerConfig& c) {
+  return c.samples > 1 ? Defuzzifier{CentroidRule::Discrete, c.samples}
+                       : Defuzzifier{CentroidRule::Exact, 0};
+}
+
 Fis make_fis(const ControllerConfig& c) {
-  const Defuzzifier d = c.samples > 1 ? Defuzzifier{CentroidRule::Discrete, c.samples}
-                                      : Defuzzifier{CentroidRule::Exact, 0};
-  return make_fuzzy_pd_fis(c.error, c.rate, c.inference, d);
+  return make_fuzzy_pd_fis(c.error, c.rate, c.inference, defuzzifier_of(c));
 }
 
 ControlLaw make_control_law(const ControllerConfig& c) {

@@ -19,13 +19,7 @@ ControllerRun run_controller(const Config& config, const ControllerConfig& contr
 void resolve_auto_scaling(Config& config) {
   for (ControllerConfig& c : config.controllers) {
     if (c.type != "fuzzy_pd" || !c.scaling_auto) continue;
-    ControllerConfig pd;
-    pd.name = c.name + "_level1_pd";
-    pd.type = "pd";
-    pd.kp = c.kp;
-    pd.kd = c.kd;
-    pd.torque_limit = c.torque_limit;
-    const ControllerRun run = run_controller(config, pd);
+    const ControllerRun run = run_controller(config, level1_pd(c));
     if (!run.result.complete)
       throw std::runtime_error("level 1 of " + c.name +
                                ": the PD run failed: " + run.result.status);

@@ -123,24 +123,18 @@ TuneOutcome tune(const Config& config, const TuneOptions& opt) {
     throw ConfigError(
         {"--resume: only the ga keeps a checkpoint (algorithm is " + tc.algorithm + ")"});
 
-  const auto trajectory = make_trajectory(config.trajectory);
+  std::vector<Scenario> scenarios = make_scenarios(config);  // the nominal case first
+  const std::shared_ptr<const Trajectory> trajectory = scenarios.front().trajectory;
   // Level 1: the PD run with the fuzzy controller's kp, kd.
-  ControllerConfig pd;
-  pd.name = "pd";
-  pd.type = "pd";
-  pd.kp = fuzzy->kp;
-  pd.kd = fuzzy->kd;
-  pd.torque_limit = fuzzy->torque_limit;
+  const ControllerConfig pd = level1_pd(*fuzzy);
   const ControllerRun pd_run = run_law("pd", config, *trajectory, make_control_law(pd));
   if (!pd_run.result.complete)
     throw std::runtime_error("level 1: the PD run failed: " + pd_run.result.status);
   const FuzzyScaling scaling = level1_scaling(pd.kp, pd.kd, pd_run.result.metrics.e_max);
   const double bound = tc.torque_bound_pd ? pd_run.result.metrics.max_abs_tau_all : tc.torque_bound;
 
-  const Defuzzifier defuzz = fuzzy->samples > 1
-                                 ? Defuzzifier{CentroidRule::Discrete, fuzzy->samples}
-                                 : Defuzzifier{CentroidRule::Exact, 0};
-  BreakpointProblem problem{config.manipulator,  make_scenarios(config),
+  const Defuzzifier defuzz = defuzzifier_of(*fuzzy);
+  BreakpointProblem problem{config.manipulator,  std::move(scenarios),
                             tc.scenario_mean,    scaling,
                             fuzzy->inference,    defuzz,
                             fuzzy->torque_limit, bound};

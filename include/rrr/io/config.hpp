@@ -99,6 +99,8 @@ struct Config {
   std::vector<ControllerConfig> controllers;
   TuningConfig tuning;
   std::string output_dir = "results/run";
+  /// What the loader found worth saying without refusing the config (one line each).
+  std::vector<std::string> warnings;
 };
 
 /// A config the user must fix: one line per fault, each "FILE:LINE:COL: message".

@@ -12,6 +12,12 @@ namespace rrr {
 
 std::unique_ptr<Trajectory> make_trajectory(const TrajectoryConfig& t);
 
+/// The PD of level 1 for a fuzzy_pd controller: its kp, kd and torque limit.
+ControllerConfig level1_pd(const ControllerConfig& fuzzy);
+
+/// A fuzzy_pd controller's centroid: exact, or MATLAB's discrete rule on `samples` points.
+Defuzzifier defuzzifier_of(const ControllerConfig& c);
+
 /// The FIS of a fuzzy_pd controller (breakpoints, inference, centroid).
 Fis make_fis(const ControllerConfig& c);
 
