@@ -11,12 +11,31 @@ option(RRR_WERROR "Treat warnings as errors" OFF)
 option(RRR_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(RRR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RRR_FUZZ "Build the libFuzzer targets (clang only; see scripts/fuzz.sh)" OFF)
+# Every rrr-sim process pays the dynamic loader for its shared libraries before it does any
+# work: SUNDIALS' two integrator libraries, yaml-cpp and the C++ runtime were about a quarter
+# of `rrr-sim --version` (docs/performance.md). Debian's -dev packages ship their static
+# archives, so rrr-sim links them in; NLopt (C, shared only in Debian), libm and libc stay
+# shared. The sanitizer builds keep the shared C++ runtime their run-time libraries expect.
+option(RRR_STATIC_DEPS "Link SUNDIALS, yaml-cpp and the C++ runtime into rrr-sim statically" ON)
 
 # All dependencies come from Debian's packages (scripts/setup.sh installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6.4 REQUIRED)
 find_package(NLopt 2.7 REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)
+if(RRR_STATIC_DEPS)
+  set(RRR_SUNDIALS_LINK static)
+  # yaml-cpp's CMake package exports the shared library only; its archive sits beside it.
+  find_library(RRR_YAML_CPP_ARCHIVE NAMES libyaml-cpp.a REQUIRED)
+  add_library(rrr_yaml_cpp INTERFACE)
+  target_link_libraries(rrr_yaml_cpp INTERFACE ${RRR_YAML_CPP_ARCHIVE})
+  target_include_directories(rrr_yaml_cpp SYSTEM INTERFACE
+                             $<TARGET_PROPERTY:yaml-cpp,INTERFACE_INCLUDE_DIRECTORIES>)
+else()
+  set(RRR_SUNDIALS_LINK shared)
+  add_library(rrr_yaml_cpp INTERFACE)
+  target_link_libraries(rrr_yaml_cpp INTERFACE yaml-cpp)
+endif()
 find_package(CLI11 2.1 REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -54,9 +73,10 @@ target_link_libraries(rrr_control PUBLIC rrr_model)
 add_library(rrr_sim src/sim/simulator.cpp src/sim/right_hand_side.cpp src/sim/integrators.cpp
                     src/sim/linear_combination.cpp src/sim/metrics.cpp)
 target_link_libraries(rrr_sim PUBLIC rrr_control
-  PRIVATE SUNDIALS::arkode_shared SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
-          SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
-          SUNDIALS::sunnonlinsolfixedpoint_shared)
+  PRIVATE SUNDIALS::arkode_${RRR_SUNDIALS_LINK} SUNDIALS::cvode_${RRR_SUNDIALS_LINK}
+          SUNDIALS::nvecserial_${RRR_SUNDIALS_LINK} SUNDIALS::sunmatrixdense_${RRR_SUNDIALS_LINK}
+          SUNDIALS::sunlinsoldense_${RRR_SUNDIALS_LINK}
+          SUNDIALS::sunnonlinsolfixedpoint_${RRR_SUNDIALS_LINK})
 
 add_library(rrr_tuning src/tuning/level1.cpp src/tuning/ga.cpp src/tuning/breakpoint_problem.cpp
                        src/tuning/threaded_evaluator.cpp src/tuning/nlopt_search.cpp
@@ -91,7 +111,7 @@ add_library(rrr_io src/io/config_walker.cpp src/io/config_reader.cpp src/io/conf
                    src/io/make_trajectory.cpp
                    src/io/output_files.cpp src/io/summary_json.cpp
                    ${CMAKE_BINARY_DIR}/generated/embedded_config.cpp)
-target_link_libraries(rrr_io PUBLIC rrr_tuning yaml-cpp)
+target_link_libraries(rrr_io PUBLIC rrr_tuning rrr_yaml_cpp)
 target_compile_definitions(rrr_io PUBLIC RRR_VERSION="${PROJECT_VERSION}")
 
 # The application: one assembly step from a validated config, `run` and `tune` over it.
@@ -105,6 +125,13 @@ target_link_libraries(rrr_app PUBLIC rrr_io)
 add_executable(rrr-sim src/cli/main.cpp src/cli/cmd_run.cpp src/cli/cmd_tune.cpp src/cli/interrupt.cpp src/cli/cmd_workspace.cpp src/cli/cmd_kinematics.cpp
                        src/cli/cmd_fis.cpp src/cli/cmd_config.cpp)
 target_link_libraries(rrr-sim PRIVATE rrr_app CLI11::CLI11)
+set(RRR_STATIC_RUNTIME OFF)
+if(RRR_STATIC_DEPS AND NOT RRR_SANITIZE AND NOT RRR_FUZZ)
+  set(RRR_STATIC_RUNTIME ON)
+  # The MPI module's interface is a table of C functions (mpi_transport.hpp): no C++ object
+  # crosses into the module, which links its own shared C++ runtime.
+  target_link_options(rrr-sim PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 if(TARGET rrr_mpi)
   add_dependencies(rrr-sim rrr_mpi)
 endif()

@@ -22,6 +22,9 @@ target_compile_definitions(rrr-tests PRIVATE
   RRR_SIM_BINARY="$<TARGET_FILE:rrr-sim>"
   RRR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+if(RRR_STATIC_RUNTIME)
+  target_compile_definitions(rrr-tests PRIVATE RRR_STATIC_RUNTIME)
+endif()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 add_dependencies(rrr-tests rrr-sim)
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # CTest: `cpack -G DEB` in the build folder (no rebuild), then the package's contents and
-# control fields by dpkg-deb; its Depends must name the shared libraries rrr-sim links (by
-# dpkg-shlibdeps) and apt must be able to resolve them (a simulated install: nothing changes).
+# control fields by dpkg-deb; its Depends must name the shared libraries rrr-sim and its MPI
+# module need (by dpkg-shlibdeps) and apt must be able to resolve them (a simulated install:
+# nothing changes).
 # Finally the packaged rrr-sim, unpacked into a scratch folder, runs.
 #   tests/deb_test.sh BUILD_DIR SCRATCH_DIR
 set -euo pipefail
@@ -28,15 +29,30 @@ if command -v help2man >/dev/null; then
 fi
 
 depends=$(dpkg-deb --field "$deb" Depends)
-for lib in libsundials libyaml-cpp libnlopt libstdc++6 python3; do
-  grep -q "$lib" <<<"$depends" || fail "Depends lacks $lib: $depends"
+dpkg-deb --extract "$deb" "$scratch/root"
+# Every shared library the packaged programs name as NEEDED (what dpkg-shlibdeps reads) must
+# come from a package that Depends names. rrr-sim links SUNDIALS, yaml-cpp and the C++ runtime
+# in (unless built with RRR_STATIC_DEPS=OFF); the MPI module needs Open MPI's.
+packages=(python3)
+for program in "$scratch"/root/usr/bin/rrr-sim "$scratch"/root/usr/lib/rrr-sim/*.so; do
+  [[ -f $program ]] || continue
+  while read -r path; do
+    # merged /usr: dpkg knows a library by the path the package installed, /lib or /usr/lib
+    owner=$(dpkg -S "$path" 2>/dev/null || dpkg -S "${path/#\/usr\/lib\//\/lib\/}" 2>/dev/null ||
+            dpkg -S "$(readlink -f "$path")" 2>/dev/null) || fail "no package owns $path"
+    packages+=("${owner%%:*}")
+  done < <(ldd "$program" | awk -v needed="$(objdump -p "$program" | awk '$1 == "NEEDED" {print $2}')" \
+             'BEGIN {split(needed, n, "\n"); for (k in n) direct[n[k]] = 1}
+              $2 == "=>" && $3 ~ /^\// && ($1 in direct) {print $3}')
+done
+for package in $(printf '%s\n' "${packages[@]}" | sort -u); do
+  grep -q "\b$package\b" <<<"$depends" || fail "Depends lacks $package: $depends"
 done
 if command -v apt-get >/dev/null; then
   apt-get install --simulate -q "$deb" >"$scratch/apt.log" 2>&1 || {
     cat "$scratch/apt.log" >&2; fail "apt cannot install the package"; }
 fi
 
-dpkg-deb --extract "$deb" "$scratch/root"
 "$scratch/root/usr/bin/rrr-sim" run -q -o "$scratch/run" --set trajectory.duration=0.05 ||
   fail "the packaged rrr-sim run failed"
 echo "deb test: ok ($(basename "$deb"): Depends $depends)"

@@ -400,3 +400,21 @@ TEST_CASE("ik, fk and fis refuse a wrong type in a part they do not use, not its
   std::ofstream(cfg) << "sensing: {delay_samples: 99}\n";
   CHECK(rrr_sim("fis export " + cfg + " --format fll -o -").status == 0);
 }
+
+TEST_CASE("rrr-sim loads no shared library it links statically", "[cli]") {
+#ifndef RRR_STATIC_RUNTIME
+  rrr::test::missing_peer("built with shared dependencies (RRR_STATIC_DEPS=OFF or a sanitizer)");
+#else
+  // The dynamic loader's work is paid by every process before it starts (docs/performance.md):
+  // SUNDIALS, yaml-cpp and the C++ runtime are linked in, only C libraries stay shared.
+  const Outcome ldd = sh(std::string("ldd ") + RRR_SIM_BINARY);
+  REQUIRE(ldd.status == 0);
+  CHECK(ldd.out.find("libc.so") != std::string::npos);  // ldd did list the shared libraries
+  for (const char* linked_in : {"libstdc++", "libgcc_s", "libsundials", "libyaml-cpp"}) {
+    INFO(linked_in << " in\n" << ldd.out);
+    CHECK(ldd.out.find(linked_in) == std::string::npos);
+  }
+  const Outcome version = sh(std::string(RRR_SIM_BINARY) + " --version");
+  CHECK(version.status == 0);
+#endif
+}

@@ -70,7 +70,7 @@ TEST_CASE("Only a launched process loads Open MPI; a missing MPI module is an er
   // program itself must not need them (the module rrr-sim-mpi.so does).
   const Outcome ldd = sh(std::string("ldd ") + RRR_SIM_BINARY);
   REQUIRE(ldd.status == 0);
-  CHECK(ldd.out.find("libsundials_arkode") != std::string::npos);  // ldd did list them
+  CHECK(ldd.out.find("libnlopt") != std::string::npos);  // ldd did list the shared libraries
   CHECK(ldd.out.find("libmpi") == std::string::npos);
   CHECK(ldd.out.find("libopen-pal") == std::string::npos);
   // A launcher's environment without the module beside the program (nor in its lib folder):
