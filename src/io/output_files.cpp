@@ -181,29 +181,28 @@ std::string temporary_name(const std::string& path) {
   return path + ".tmp-" + std::to_string(::getpid());
 }
 
-/// Writes all of content to fd; false on a short write.
-bool write_all(int fd, const std::string& content) {
-  size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    done += size_t(n);
-  }
-  return true;
-}
-
 }  // namespace
 
-/// Writes content to the temporary name of path, flushed to the disk (fsync) and closed with
-/// its error checked: a full disk or an NFS quota often reports only at fsync or close, and
-/// a truncated file must never be renamed over a good one. Returns the temporary's name.
-std::string write_temporary(const std::string& path, const std::string& content) {
+/// Streams write's text to the temporary name of path, flushed to the disk (fsync) and closed
+/// with its error checked: a full disk or an NFS quota often reports only at fsync or close,
+/// and a truncated file must never be renamed over a good one. Returns the temporary's name.
+std::string write_temporary(const std::string& path, const TextWriter& write) {
   const std::string tmp = temporary_name(path);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   if (fd < 0) throw OutputError(path + ": cannot write (" + errno_text() + ")");
-  const bool written = write_all(fd, content) && ::fsync(fd) == 0;
-  const int write_errno = errno;
+  bool written = false;
+  int write_errno = 0;
+  try {
+    FileSink sink(fd);
+    write(sink);
+    const bool flushed = sink.flush();
+    written = flushed && ::fsync(fd) == 0;
+    write_errno = flushed ? errno : sink.error();
+  } catch (...) {  // the writer failed: no temporary stays behind
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw;
+  }
   const bool closed = ::close(fd) == 0;
   const int close_errno = errno;  // close's own reason, not a stale one from before it
   if (!written || !closed) {
@@ -212,6 +211,10 @@ std::string write_temporary(const std::string& path, const std::string& content)
     throw OutputError(path + ": cannot write (" + why + ")");
   }
   return tmp;
+}
+
+std::string write_temporary(const std::string& path, const std::string& content) {
+  return write_temporary(path, [&](TextSink& sink) { sink.append(content); });
 }
 
 /// fsync of the folder holding path, so that a rename into it survives a crash. A file system
@@ -255,8 +258,10 @@ void write_output_file(const std::string& path, const std::string& content) {
     // file would break it.
     const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
     if (fd < 0) throw OutputError(path + ": cannot write (" + errno_text() + ")");
-    const bool written = write_all(fd, content);
-    const int write_errno = errno;
+    FileSink sink(fd);
+    sink.append(content);
+    const bool written = sink.flush();
+    const int write_errno = sink.error();
     const bool closed = ::close(fd) == 0;
     const int close_errno = errno;
     if (!written || !closed)

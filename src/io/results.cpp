@@ -12,7 +12,7 @@ namespace {
 
 /// Appends comma-separated numbers, each as write_number (csv.hpp) writes it.
 struct Row {
-  std::string& out;
+  TextSink& out;
   bool first = true;
   void operator()(double v) {
     char buf[kNumberChars + 1];
@@ -25,11 +25,11 @@ struct Row {
   void vec(const Vec3& v) {
     for (int i = 0; i < 3; ++i) (*this)(v(i));
   }
-  ~Row() { out += '\n'; }
+  ~Row() { out.append('\n'); }
 };
 
 /// With sensing, both tables end with what the controller saw (the header's end included).
-std::string sensed_header(const SimulationResult& r) {
+const char* sensed_header(const SimulationResult& r) {
   return r.sensed ? ",q_m1,q_m2,q_m3,dq_m1,dq_m2,dq_m3\n" : "\n";
 }
 void sensed_columns(const SimulationResult& r, const Sample& x, Row& row) {
@@ -38,16 +38,23 @@ void sensed_columns(const SimulationResult& r, const Sample& x, Row& row) {
   row.vec(x.dq_m);
 }
 
+/// A string of a sink's text (the tests read the tables back).
+std::string to_string(const TextWriter& write) {
+  std::string s;
+  StringSink sink(s);
+  write(sink);
+  return s;
+}
+
 }  // namespace
 
-std::string trajectory_csv(const SimulationResult& r) {
-  std::string s =
+void write_trajectory_csv(TextSink& out, const SimulationResult& r) {
+  out.append(
       "t,x_d,y_d,phi_d,x,y,phi,e_xy,q1_d,q2_d,q3_d,q1,q2,q3,dq1,dq2,dq3,tau1,tau2,tau3,"
-      "kinetic_energy,potential_energy";
-  s += sensed_header(r);
-  s.reserve(r.samples.size() * (r.sensed ? 480 : 360));
+      "kinetic_energy,potential_energy");
+  out.append(sensed_header(r));
   for (const Sample& x : r.samples) {
-    Row row{s};
+    Row row{out};
     row(x.t);
     row.vec(x.p_d);
     row.vec(x.p);
@@ -60,15 +67,14 @@ std::string trajectory_csv(const SimulationResult& r) {
     row(x.potential_energy);
     sensed_columns(r, x, row);
   }
-  return s;
 }
 
-std::string torques_csv(const SimulationResult& r, bool fuzzy) {
-  std::string s = "t,tau1,tau2,tau3,e1,e2,e3,de1,de2,de3";
-  if (fuzzy) s += ",e_hat1,e_hat2,e_hat3,de_hat1,de_hat2,de_hat3,u_hat1,u_hat2,u_hat3";
-  s += sensed_header(r);
+void write_torques_csv(TextSink& out, const SimulationResult& r, bool fuzzy) {
+  out.append("t,tau1,tau2,tau3,e1,e2,e3,de1,de2,de3");
+  if (fuzzy) out.append(",e_hat1,e_hat2,e_hat3,de_hat1,de_hat2,de_hat3,u_hat1,u_hat2,u_hat3");
+  out.append(sensed_header(r));
   for (const Sample& x : r.samples) {
-    Row row{s};
+    Row row{out};
     row(x.t);
     row.vec(x.control.tau);
     row.vec(x.control.e);
@@ -80,7 +86,14 @@ std::string torques_csv(const SimulationResult& r, bool fuzzy) {
     }
     sensed_columns(r, x, row);
   }
-  return s;
+}
+
+std::string trajectory_csv(const SimulationResult& r) {
+  return to_string([&](TextSink& out) { write_trajectory_csv(out, r); });
+}
+
+std::string torques_csv(const SimulationResult& r, bool fuzzy) {
+  return to_string([&](TextSink& out) { write_torques_csv(out, r, fuzzy); });
 }
 
 std::string summary_csv(const std::vector<ControllerRun>& runs) {
@@ -109,7 +122,8 @@ void write_run_files(const std::string& dir, const Config& resolved,
   // Every file is written under a temporary name first and all are renamed at the end, so
   // that an existing result folder changes from old to new files within a few renames.
   std::vector<std::pair<std::string, std::string>> staged;  // temporary, final
-  auto stage = [&](const std::string& path, const std::string& content) {
+  // content: a string, or a TextWriter streaming the file.
+  auto stage = [&](const std::string& path, const auto& content) {
     try {
       staged.emplace_back(write_temporary(path, content), path);
     } catch (...) {  // a full disk: leave no temporary files behind
@@ -130,8 +144,9 @@ void write_run_files(const std::string& dir, const Config& resolved,
     bool fuzzy = false;  // the controller of "name" or "name@scenario"
     for (const auto& k : resolved.controllers)
       if (k.name == c.name.substr(0, c.name.find('@'))) fuzzy = k.type == ControllerType::FuzzyPd;
-    stage(sub + "/trajectory.csv", trajectory_csv(c.result));
-    stage(sub + "/torques.csv", torques_csv(c.result, fuzzy));
+    // The two large tables stream into their temporaries; the small files are strings.
+    stage(sub + "/trajectory.csv", [&](TextSink& out) { write_trajectory_csv(out, c.result); });
+    stage(sub + "/torques.csv", [&](TextSink& out) { write_torques_csv(out, c.result, fuzzy); });
   }
   const std::string yaml = resolved_config_yaml(resolved);
   stage(dir + "/config.yaml", yaml);

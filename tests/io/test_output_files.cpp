@@ -1,12 +1,14 @@
 // The output files as rrr-sim writes them (io/output_files): single files (-o -, links,
 // pipes, devices), the output folder's rule (a folder describes one run), empty names.
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "rrr/io/output_files.hpp"
 #include "support/files.hpp"
 #include "support/process.hpp"
 
@@ -121,4 +123,42 @@ TEST_CASE("A run folder describes this run only", "[cli]") {
   CHECK(mine.status == 2);
   CHECK(mine.err.find("holds plots, which rrr-sim did not write") != std::string::npos);
   CHECK(fs::exists(dir + "/plots/notes.txt"));
+}
+
+TEST_CASE("A streamed temporary holds the writer's bytes; a failure leaves no temporary", "[io]") {
+  const std::string path = tmp("streamed.csv");
+  const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
+  fs::remove(path);
+  std::string text;  // several of the sink's buffers
+  for (int k = 0; text.size() < 3 * rrr::FileSink::kBufferBytes; ++k)
+    text += std::to_string(k) + ",0.5\n";
+  const rrr::TextWriter writer = [&](rrr::TextSink& out) {
+    for (size_t i = 0; i < text.size(); i += 100)
+      out.append(text.data() + i, std::min<size_t>(100, text.size() - i));
+  };
+  CHECK(rrr::write_temporary(path, writer) == temporary);
+  CHECK(slurp(temporary) == text);
+  fs::remove(temporary);
+
+  // A full disk in the middle of the stream (the temporary's name a link to /dev/full: ENOSPC
+  // at the first full buffer), for the streamed text and for a string: the same message, and
+  // the temporary removed.
+  for (const bool streamed : {true, false}) {
+    INFO("streamed " << streamed);
+    fs::create_symlink("/dev/full", temporary);
+    CHECK_THROWS_WITH(
+        streamed ? rrr::write_temporary(path, writer) : rrr::write_temporary(path, text),
+        path + ": cannot write (No space left on device)");
+    CHECK_FALSE(fs::exists(fs::symlink_status(temporary)));
+    CHECK_FALSE(fs::exists(path));
+  }
+
+  // A writer that throws: its exception, and no temporary.
+  CHECK_THROWS_WITH(rrr::write_temporary(path,
+                                         [&](rrr::TextSink& out) {
+                                           out.append(text);
+                                           throw std::runtime_error("stopped");
+                                         }),
+                    "stopped");
+  CHECK_FALSE(fs::exists(temporary));
 }

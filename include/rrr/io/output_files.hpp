@@ -4,9 +4,12 @@
 // ever sees a half-written file.
 #pragma once
 
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "rrr/io/text_sink.hpp"
 
 namespace rrr {
 
@@ -39,8 +42,15 @@ void write_output_file(const std::string& path, const std::string& content);
 // The three steps of write_file_atomically, for a writer that stages several files and
 // renames them together (write_run_files).
 
-/// Writes content to the temporary name of path, flushed to the disk (fsync) and closed with
-/// its error checked. Returns the temporary's name.
+/// Writes a file's text into a sink.
+using TextWriter = std::function<void(TextSink&)>;
+
+/// Streams write's text to the temporary name of path (a FileSink: a small buffer, never the
+/// whole file in memory), flushed to the disk (fsync) and closed with its error checked.
+/// Returns the temporary's name; on any failure (the writer's exception too) the temporary is
+/// removed.
+std::string write_temporary(const std::string& path, const TextWriter& write);
+/// The same for text already in a string.
 std::string write_temporary(const std::string& path, const std::string& content);
 
 /// Renames tmp to path; removes tmp if that fails.

@@ -8,6 +8,7 @@
 
 #include "rrr/io/config.hpp"
 #include "rrr/io/output_files.hpp"
+#include "rrr/io/text_sink.hpp"
 #include "rrr/sim/simulator.hpp"
 
 namespace rrr {
@@ -17,6 +18,11 @@ struct ControllerRun {
   SimulationResult result;
 };
 
+/// trajectory.csv and torques.csv (interface.md's columns), written into a sink as they are
+/// formatted.
+void write_trajectory_csv(TextSink& out, const SimulationResult& r);
+void write_torques_csv(TextSink& out, const SimulationResult& r, bool fuzzy);
+/// The same tables as strings.
 std::string trajectory_csv(const SimulationResult& r);
 std::string torques_csv(const SimulationResult& r, bool fuzzy);
 std::string summary_csv(const std::vector<ControllerRun>& runs);
