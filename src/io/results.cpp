@@ -10,22 +10,40 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// Appends comma-separated numbers, each as write_number (csv.hpp) writes it.
-struct Row {
-  TextSink& out;
-  bool first = true;
+/// Most numbers in a row of either table: trajectory.csv with sensing has 28. A longer row
+/// would be handed to the sink in pieces.
+constexpr size_t kRowNumbers = 32;
+
+/// Appends comma-separated numbers, each as write_number (csv.hpp) writes it, and the row's
+/// end. The row is collected in a stack buffer and handed to the sink in one call: a sink
+/// call per number cost more than formatting into the buffer.
+class Row {
+ public:
+  explicit Row(TextSink& out) : out_(out) {}
+  Row(const Row&) = delete;
+  Row& operator=(const Row&) = delete;
+  ~Row() {
+    *end_++ = '\n';
+    out_.append(buf_, size_t(end_ - buf_));
+  }
   void operator()(double v) {
-    char buf[kNumberChars + 1];
-    char* p = buf;
-    if (!first) *p++ = ',';
-    p = write_number(p, v);
-    out.append(buf, size_t(p - buf));
-    first = false;
+    if (size_t(buf_ + sizeof buf_ - end_) < kNumberChars + 2) {  // ',' number '\n'
+      out_.append(buf_, size_t(end_ - buf_));
+      end_ = buf_;
+    }
+    if (!first_) *end_++ = ',';
+    end_ = write_number(end_, v);
+    first_ = false;
   }
   void vec(const Vec3& v) {
     for (int i = 0; i < 3; ++i) (*this)(v(i));
   }
-  ~Row() { out.append('\n'); }
+
+ private:
+  TextSink& out_;
+  char buf_[kRowNumbers * (kNumberChars + 1) + 1];
+  char* end_ = buf_;
+  bool first_ = true;
 };
 
 /// With sensing, both tables end with what the controller saw (the header's end included).
@@ -54,7 +72,7 @@ void write_trajectory_csv(TextSink& out, const SimulationResult& r) {
       "kinetic_energy,potential_energy");
   out.append(sensed_header(r));
   for (const Sample& x : r.samples) {
-    Row row{out};
+    Row row(out);
     row(x.t);
     row.vec(x.p_d);
     row.vec(x.p);
@@ -74,7 +92,7 @@ void write_torques_csv(TextSink& out, const SimulationResult& r, bool fuzzy) {
   if (fuzzy) out.append(",e_hat1,e_hat2,e_hat3,de_hat1,de_hat2,de_hat3,u_hat1,u_hat2,u_hat3");
   out.append(sensed_header(r));
   for (const Sample& x : r.samples) {
-    Row row{out};
+    Row row(out);
     row(x.t);
     row.vec(x.control.tau);
     row.vec(x.control.e);
