@@ -2,9 +2,27 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <stdexcept>
 
 namespace rrr {
+
+namespace {
+
+/// Sets sorted by peak with each foot at the neighbouring peaks (a_k = b_(k-1), c_k = b_(k+1))
+/// and no degenerate side: a partition, where x in [b_k, b_(k+1)) lies strictly inside the
+/// feet of sets k and k + 1 only.
+template <size_t N>
+bool is_partition(const std::array<Triangle, N>& sets, int n) {
+  for (int k = 0; k < n; ++k) {
+    const Triangle& T = sets[k];
+    if (!(T.a < T.b && T.b < T.c)) return false;
+    if (k > 0 && (T.a != sets[k - 1].b || sets[k - 1].c != T.b)) return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 Fis::Fis(std::vector<Triangle> input1, std::vector<Triangle> input2, std::vector<Triangle> output,
          std::vector<int> rules, Inference inference, Defuzzifier defuzzifier, double lo, double hi,
@@ -31,12 +49,30 @@ Fis::Fis(std::vector<Triangle> input1, std::vector<Triangle> input2, std::vector
       if (k >= no_) throw std::invalid_argument("fis: rule names a missing output set");
       rules_[i * kMaxInputSets + j] = k;
     }
-  output_partition_ = true;
-  for (int k = 0; k < no_; ++k) {
-    const Triangle& T = out_[k];
-    if (!(T.a < T.b && T.b < T.c)) output_partition_ = false;
-    if (k > 0 && (T.a != out_[k - 1].b || out_[k - 1].c != T.b)) output_partition_ = false;
+  output_partition_ = is_partition(out_, no_);
+  input_partition_[0] = is_partition(in1_, n1_);
+  input_partition_[1] = is_partition(in2_, n2_);
+}
+
+// In a partition every set other than k - 1 and k, where k counts the peaks <= x, is 0 at x:
+// a set below has its right foot c = b_(j+1) <= x, one above its left foot a = b_(j-1) > x,
+// and Triangle gives exactly 0.0 there. The candidates are evaluated by the same Triangle and
+// kept by the same test (v > 0), so the lists are the full scan's, in the same order. NaN
+// (which Triangle maps to 1) takes the full scan.
+int Fis::active_sets(const std::array<Triangle, kMaxInputSets>& sets, int n, bool partition,
+                     double x, std::array<int, kMaxInputSets>& index,
+                     std::array<double, kMaxInputSets>& mu) {
+  int first = 0, last = n - 1;
+  if (partition && !std::isnan(x)) {
+    int k = 0;
+    while (k < n && sets[k].b <= x) ++k;
+    first = std::max(0, k - 1);
+    last = std::min(n - 1, k);
   }
+  int count = 0;
+  for (int i = first; i <= last; ++i)
+    if (const double v = sets[i](x); v > 0.0) index[count] = i, mu[count++] = v;
+  return count;
 }
 
 double Fis::aggregate(const Firing& f, double y) const {
@@ -257,11 +293,8 @@ double Fis::evaluate(double x1, double x2) const {
   // Only the sets with non-zero membership take part; with a partition that is two per input.
   std::array<int, kMaxInputSets> a1, a2;
   std::array<double, kMaxInputSets> m1, m2;
-  int c1 = 0, c2 = 0;
-  for (int i = 0; i < n1_; ++i)
-    if (const double v = in1_[i](x1); v > 0.0) a1[c1] = i, m1[c1++] = v;
-  for (int j = 0; j < n2_; ++j)
-    if (const double v = in2_[j](x2); v > 0.0) a2[c2] = j, m2[c2++] = v;
+  const int c1 = active_sets(in1_, n1_, input_partition_[0], x1, a1, m1);
+  const int c2 = active_sets(in2_, n2_, input_partition_[1], x2, a2, m2);
 
   Firing f;
   for (int p = 0; p < c1; ++p)

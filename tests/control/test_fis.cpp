@@ -1,3 +1,8 @@
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+
 #include "rrr/control/fis.hpp"
 #include "support.hpp"
 
@@ -136,4 +141,64 @@ TEST_CASE("samples: 101 follows MATLAB's discrete centroid rule", "[fis]") {
 TEST_CASE("Inputs beyond the universe are clamped to its ends", "[fis]") {
   const Fis f = make_fuzzy_pd_fis({0.2, 0.5}, {0.3, 0.6}, Inference::MinMax, {});
   REQUIRE(f.evaluate(3.0, -7.0) == f.evaluate(1.0, -1.0));
+}
+
+TEST_CASE("The input-partition shortcut gives the full scan's output bit for bit", "[fis]") {
+  // The same FIS with one more set per input, outside the universe and in no rule: it never
+  // fires (clamped inputs never reach it, and a NaN's firing has no rule), but it breaks the
+  // partition, so this twin scans every set. Any set the shortcut missed, or an order it
+  // changed (product-sum's sums and the sampled centroids depend on it), shows in the output.
+  constexpr Triangle kNeverFires{5.0, 6.0, 7.0};
+  auto scanning_twin = [&](const Fis& f) {
+    std::vector<Triangle> in[2], out;
+    for (int w = 0; w < 2; ++w) {
+      for (int k = 0; k < f.input_size(w); ++k) in[w].push_back(f.input_set(w, k));
+      in[w].push_back(kNeverFires);
+    }
+    for (int k = 0; k < f.output_size(); ++k) out.push_back(f.output_set(k));
+    const int n1 = int(in[0].size()), n2 = int(in[1].size());
+    std::vector<int> rules(size_t(n1 * n2), -1);
+    for (int i = 0; i + 1 < n1; ++i)
+      for (int j = 0; j + 1 < n2; ++j) rules[size_t(i * n2 + j)] = f.rule(i, j);
+    return Fis(in[0], in[1], out, rules, f.inference(), f.defuzzifier(), f.lo(), f.hi(),
+               f.output_lo(), f.output_hi());
+  };
+  auto same_bits = [](double x, double y) {
+    if (std::isnan(x) || std::isnan(y)) return std::isnan(x) && std::isnan(y);
+    return std::memcmp(&x, &y, sizeof(double)) == 0;
+  };
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> U(0.0, 1.0), X(-1.2, 1.2);
+  const Defuzzifier defuzzifiers[] = {{},
+                                      {CentroidRule::Discrete, 101},
+                                      {CentroidRule::Trapezoid, 101},
+                                      {CentroidRule::Midpoint, 100}};
+  for (int n = 0; n < 12; ++n) {
+    auto breakpoints = [&] {
+      const double s1 = U(rng), s2 = U(rng);
+      return n == 0 ? kUniform : Breakpoints{std::min(s1, s2), std::max(s1, s2)};
+    };
+    const Breakpoints e = breakpoints(), de = breakpoints();
+    for (Inference inference : {Inference::MinMax, Inference::ProductSum})
+      for (const Defuzzifier& d : defuzzifiers) {
+        const Fis f = make_fuzzy_pd_fis(e, de, inference, d);
+        const Fis twin = scanning_twin(f);
+        REQUIRE(f.input_partition(0));
+        REQUIRE(f.input_partition(1));
+        REQUIRE(!twin.input_partition(0));
+        REQUIRE(!twin.input_partition(1));
+        // The peaks and feet, their neighbours, the universe's ends, NaN and random points.
+        std::vector<double> xs{
+            -1.0, 1.0, -2.0, 2.0, 0.0, -0.0, std::numeric_limits<double>::quiet_NaN()};
+        for (int k = 0; k < 7; ++k)
+          for (double b : {f.input_set(0, k).b, f.input_set(1, k).b})
+            for (double x : {b, std::nextafter(b, -2.0), std::nextafter(b, 2.0)}) xs.push_back(x);
+        for (int k = 0; k < 10; ++k) xs.push_back(X(rng));
+        for (double x1 : xs)
+          for (double x2 : xs) {
+            INFO("x1 = " << x1 << ", x2 = " << x2);
+            REQUIRE(same_bits(f.evaluate(x1, x2), twin.evaluate(x1, x2)));
+          }
+      }
+  }
 }

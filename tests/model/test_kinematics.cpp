@@ -1,3 +1,6 @@
+#include <cstring>
+#include <limits>
+
 #include "rrr/control/reference.hpp"
 #include "rrr/control/trajectory.hpp"
 #include "rrr/model/workspace.hpp"
@@ -218,4 +221,54 @@ TEST_CASE("Newton's last directions give the configuration bit for bit", "[kinem
     }
   }
   CHECK(reused > 0);  // the case occurs (from the exact pose at least)
+}
+
+TEST_CASE("wrap_angle's fast path gives remainder's result bit for bit", "[kinematics]") {
+  // The formula before the fast path: remainder to [-pi, pi], then -pi moved to pi.
+  auto by_remainder = [](double a) {
+    const double w = std::remainder(a, 2.0 * kPi);
+    return w <= -kPi ? w + 2.0 * kPi : w;
+  };
+  auto same_bits = [](double x, double y) {
+    if (std::isnan(x) || std::isnan(y)) return std::isnan(x) && std::isnan(y);
+    return std::memcmp(&x, &y, sizeof(double)) == 0;
+  };
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<double> values{0.0,
+                             -0.0,
+                             kPi,
+                             -kPi,
+                             2.0 * kPi,
+                             -2.0 * kPi,
+                             3.0 * kPi,
+                             -3.0 * kPi,
+                             std::numeric_limits<double>::denorm_min(),
+                             -std::numeric_limits<double>::denorm_min(),
+                             std::numeric_limits<double>::max(),
+                             -std::numeric_limits<double>::max(),
+                             1e300,
+                             -1e300,
+                             kInf,
+                             -kInf,
+                             std::numeric_limits<double>::quiet_NaN()};
+  // The fast path's edges and their neighbours on both sides.
+  constexpr int kNeighbours = 1000;
+  for (double edge : {kPi, -kPi, 2.0 * kPi, -2.0 * kPi, 0.0, -0.0}) {
+    double below = edge, above = edge;
+    for (int k = 0; k < kNeighbours; ++k) {
+      values.push_back(below = std::nextafter(below, -kInf));
+      values.push_back(above = std::nextafter(above, kInf));
+    }
+  }
+  std::mt19937_64 rng(33);
+  std::uniform_real_distribution<double> small(-4.0, 4.0), large(-1e6, 1e6);
+  for (int k = 0; k < 200000; ++k) values.push_back(k % 2 ? small(rng) : large(rng));
+  int inside = 0;
+  for (double a : values) {
+    inside += a > -kPi && a <= kPi;
+    INFO("a = " << a);
+    REQUIRE(same_bits(wrap_angle(a), by_remainder(a)));
+  }
+  CHECK(inside > 1000);  // both paths are exercised
+  CHECK(std::signbit(wrap_angle(-0.0)));
 }

@@ -70,6 +70,8 @@ class Fis {
   int output_size() const { return no_; }
   const Triangle& output_set(int k) const { return out_[k]; }
   int rule(int i, int j) const { return rules_[i * kMaxInputSets + j]; }
+  /// Whether input w's sets form a partition (evaluate then skips the sets far from x).
+  bool input_partition(int w) const { return input_partition_[w]; }
   Inference inference() const { return inference_; }
   Defuzzifier defuzzifier() const { return defuzzifier_; }
   double lo() const { return lo_; }
@@ -83,6 +85,11 @@ class Fis {
     std::array<int, kMaxOutputSets> set;        ///< fired output sets
     std::array<double, kMaxOutputSets> weight;  ///< their strengths
   };
+  /// The sets of `sets[0, n)` with non-zero membership at x, in index order: their indices
+  /// in `index`, memberships in `mu`; returns their count.
+  static int active_sets(const std::array<Triangle, kMaxInputSets>& sets, int n, bool partition,
+                         double x, std::array<int, kMaxInputSets>& index,
+                         std::array<double, kMaxInputSets>& mu);
   double aggregate(const Firing& f, double y) const;
   double exact_min_max_centroid(const Firing& f) const;
   double partition_min_max_centroid(const Firing& f) const;
@@ -98,6 +105,9 @@ class Fis {
   /// two sets overlap between consecutive peaks, and the exact centroid needs only the
   /// intervals next to the fired sets.
   bool output_partition_ = false;
+  /// The same test for each input: then only the two sets around x's place among the peaks
+  /// can have non-zero membership, and evaluate looks at those alone.
+  bool input_partition_[2] = {false, false};
   double lo_, hi_;          ///< the inputs' universe
   double out_lo_, out_hi_;  ///< the output's universe
 };

@@ -39,6 +39,11 @@ inline double cross(const Vec2& a, const Vec2& b) {
 }
 /// Wraps an angle to (-pi, pi].
 inline double wrap_angle(double a) {
+  // Inside (-pi, pi] std::remainder(a, 2 pi) is a itself: the quotient a / (2 pi) rounds to 0
+  // (at a = pi the tie goes to the even 0), and remainder is exact (C11 F.10.7.2), so -0 and
+  // every other bit are kept. The call is skipped there: the controllers' errors are small
+  // angles, and remainder is a slow libm routine. NaN fails the test and takes the call.
+  if (a > -kPi && a <= kPi) return a;
   double w = std::remainder(a, 2.0 * kPi);
   return w <= -kPi ? w + 2.0 * kPi : w;
 }
