@@ -52,6 +52,8 @@ Fis::Fis(std::vector<Triangle> input1, std::vector<Triangle> input2, std::vector
   output_partition_ = is_partition(out_, no_);
   input_partition_[0] = is_partition(in1_, n1_);
   input_partition_[1] = is_partition(in2_, n2_);
+  partition_min_max_ = output_partition_ && input_partition_[0] && input_partition_[1] &&
+                       inference_ == Inference::MinMax && defuzzifier_.rule == CentroidRule::Exact;
 }
 
 // In a partition every set other than k - 1 and k, where k counts the peaks <= x, is 0 at x:
@@ -236,14 +238,9 @@ struct Moments {
 // B = min(w_(k+1), s) rising, so mu = A before their crossing s* and B after it, each a
 // clipped ramp integrated in closed form. The outer halves of the end sets are single ramps.
 // Everything is clipped to the universe [lo, hi].
-double Fis::partition_min_max_centroid(const Firing& f) const {
-  std::array<double, kMaxOutputSets> w{};
-  int first = no_, last = -1;
-  for (int r = 0; r < f.count; ++r) {
-    w[f.set[r]] = f.weight[r];
-    first = std::min(first, f.set[r]);
-    last = std::max(last, f.set[r]);
-  }
+double Fis::partition_min_max_centroid(const SetStrengths& s) const {
+  const std::array<double, kMaxOutputSets>& w = s.w;
+  const int first = s.first, last = s.last;
   double area = 0.0, moment = 0.0;
   // Maps moments in s on [y0, y0 + h] back to y = y0 + h s.
   auto accumulate = [&](const Moments& m, double y0, double h) {
@@ -287,6 +284,19 @@ double Fis::partition_min_max_centroid(const Firing& f) const {
   return area > 0.0 ? moment / area : 0.5 * (out_lo_ + out_hi_);
 }
 
+Fis::SetStrengths Fis::set_strengths(const Firing& f) const {
+  // Only w[0, no_) is read: zeroing those alone, not all kMaxOutputSets, is enough.
+  SetStrengths s;
+  std::fill_n(s.w.begin(), no_, 0.0);
+  s.first = no_, s.last = -1;
+  for (int r = 0; r < f.count; ++r) {
+    s.w[f.set[r]] = f.weight[r];
+    s.first = std::min(s.first, f.set[r]);
+    s.last = std::max(s.last, f.set[r]);
+  }
+  return s;
+}
+
 double Fis::evaluate(double x1, double x2) const {
   x1 = std::clamp(x1, lo_, hi_);
   x2 = std::clamp(x2, lo_, hi_);
@@ -295,6 +305,24 @@ double Fis::evaluate(double x1, double x2) const {
   std::array<double, kMaxInputSets> m1, m2;
   const int c1 = active_sets(in1_, n1_, input_partition_[0], x1, a1, m1);
   const int c2 = active_sets(in2_, n2_, input_partition_[1], x2, a2, m2);
+
+  if (partition_min_max_) {
+    // The strengths the Firing below would hold, by the same max(w, min(m1, m2)) in the same
+    // order starting from 0 (so the same bits), written straight to their output sets.
+    SetStrengths s;
+    std::fill_n(s.w.begin(), no_, 0.0);
+    s.first = no_, s.last = -1;
+    for (int p = 0; p < c1; ++p)
+      for (int q = 0; q < c2; ++q) {
+        const int k = rules_[a1[p] * kMaxInputSets + a2[q]];
+        if (k < 0) continue;
+        s.w[k] = std::max(s.w[k], std::min(m1[p], m2[q]));
+        s.first = std::min(s.first, k);
+        s.last = std::max(s.last, k);
+      }
+    if (s.last < 0) return 0.5 * (lo_ + hi_);  // no rule fires, as below
+    return partition_min_max_centroid(s);
+  }
 
   Firing f;
   for (int p = 0; p < c1; ++p)
@@ -322,7 +350,8 @@ double Fis::evaluate(double x1, double x2) const {
     }
     return num / den;
   }
-  return output_partition_ ? partition_min_max_centroid(f) : exact_min_max_centroid(f);
+  return output_partition_ ? partition_min_max_centroid(set_strengths(f))
+                           : exact_min_max_centroid(f);
 }
 
 Fis make_fuzzy_pd_fis(Breakpoints error, Breakpoints rate, Inference inference,

@@ -143,11 +143,13 @@ TEST_CASE("Inputs beyond the universe are clamped to its ends", "[fis]") {
   REQUIRE(f.evaluate(3.0, -7.0) == f.evaluate(1.0, -1.0));
 }
 
-TEST_CASE("The input-partition shortcut gives the full scan's output bit for bit", "[fis]") {
+TEST_CASE("The partition shortcuts give the general evaluation's output bit for bit", "[fis]") {
   // The same FIS with one more set per input, outside the universe and in no rule: it never
   // fires (clamped inputs never reach it, and a NaN's firing has no rule), but it breaks the
-  // partition, so this twin scans every set. Any set the shortcut missed, or an order it
-  // changed (product-sum's sums and the sampled centroids depend on it), shows in the output.
+  // partition, so this twin scans every set and (min-max, exact centroid) gathers a Firing
+  // list instead of the output strengths straight from the rules. Any set the shortcuts
+  // missed, or an order they changed (product-sum's sums and the sampled centroids depend on
+  // it), or a strength they combined differently, shows in the output.
   constexpr Triangle kNeverFires{5.0, 6.0, 7.0};
   auto scanning_twin = [&](const Fis& f) {
     std::vector<Triangle> in[2], out;

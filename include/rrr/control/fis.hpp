@@ -92,7 +92,14 @@ class Fis {
                          std::array<double, kMaxInputSets>& mu);
   double aggregate(const Firing& f, double y) const;
   double exact_min_max_centroid(const Firing& f) const;
-  double partition_min_max_centroid(const Firing& f) const;
+  /// Each output set's strength w[0, no_) (0 when it does not fire) and the range
+  /// [first, last] of the fired ones.
+  struct SetStrengths {
+    std::array<double, kMaxOutputSets> w;
+    int first, last;
+  };
+  SetStrengths set_strengths(const Firing& f) const;
+  double partition_min_max_centroid(const SetStrengths& s) const;
   double sampled_centroid(const Firing& f) const;
 
   std::array<Triangle, kMaxInputSets> in1_, in2_;
@@ -108,6 +115,9 @@ class Fis {
   /// The same test for each input: then only the two sets around x's place among the peaks
   /// can have non-zero membership, and evaluate looks at those alone.
   bool input_partition_[2] = {false, false};
+  /// The fuzzy PD's shape: partitions everywhere, min-max, the exact centroid. Its evaluation
+  /// builds the output sets' strengths straight from the rule grid, without a Firing list.
+  bool partition_min_max_ = false;
   double lo_, hi_;          ///< the inputs' universe
   double out_lo_, out_hi_;  ///< the output's universe
 };
