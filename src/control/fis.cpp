@@ -2,9 +2,27 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <stdexcept>
 
 namespace rrr {
+
+namespace {
+
+/// Sets sorted by peak with each foot at the neighbouring peaks (a_k = b_(k-1), c_k = b_(k+1))
+/// and no degenerate side: a partition, where x in [b_k, b_(k+1)) lies strictly inside the
+/// feet of sets k and k + 1 only.
+template <size_t N>
+bool is_partition(const std::array<Triangle, N>& sets, int n) {
+  for (int k = 0; k < n; ++k) {
+    const Triangle& T = sets[k];
+    if (!(T.a < T.b && T.b < T.c)) return false;
+    if (k > 0 && (T.a != sets[k - 1].b || sets[k - 1].c != T.b)) return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 Fis::Fis(std::vector<Triangle> input1, std::vector<Triangle> input2, std::vector<Triangle> output,
          std::vector<int> rules, Inference inference, Defuzzifier defuzzifier, double lo, double hi,
@@ -31,12 +49,32 @@ Fis::Fis(std::vector<Triangle> input1, std::vector<Triangle> input2, std::vector
       if (k >= no_) throw std::invalid_argument("fis: rule names a missing output set");
       rules_[i * kMaxInputSets + j] = k;
     }
-  output_partition_ = true;
-  for (int k = 0; k < no_; ++k) {
-    const Triangle& T = out_[k];
-    if (!(T.a < T.b && T.b < T.c)) output_partition_ = false;
-    if (k > 0 && (T.a != out_[k - 1].b || out_[k - 1].c != T.b)) output_partition_ = false;
+  output_partition_ = is_partition(out_, no_);
+  input_partition_[0] = is_partition(in1_, n1_);
+  input_partition_[1] = is_partition(in2_, n2_);
+  partition_min_max_ = output_partition_ && input_partition_[0] && input_partition_[1] &&
+                       inference_ == Inference::MinMax && defuzzifier_.rule == CentroidRule::Exact;
+}
+
+// In a partition every set other than k - 1 and k, where k counts the peaks <= x, is 0 at x:
+// a set below has its right foot c = b_(j+1) <= x, one above its left foot a = b_(j-1) > x,
+// and Triangle gives exactly 0.0 there. The candidates are evaluated by the same Triangle and
+// kept by the same test (v > 0), so the lists are the full scan's, in the same order. NaN
+// (which Triangle maps to 1) takes the full scan.
+int Fis::active_sets(const std::array<Triangle, kMaxInputSets>& sets, int n, bool partition,
+                     double x, std::array<int, kMaxInputSets>& index,
+                     std::array<double, kMaxInputSets>& mu) {
+  int first = 0, last = n - 1;
+  if (partition && !std::isnan(x)) {
+    int k = 0;
+    while (k < n && sets[k].b <= x) ++k;
+    first = std::max(0, k - 1);
+    last = std::min(n - 1, k);
   }
+  int count = 0;
+  for (int i = first; i <= last; ++i)
+    if (const double v = sets[i](x); v > 0.0) index[count] = i, mu[count++] = v;
+  return count;
 }
 
 double Fis::aggregate(const Firing& f, double y) const {
@@ -200,14 +238,9 @@ struct Moments {
 // B = min(w_(k+1), s) rising, so mu = A before their crossing s* and B after it, each a
 // clipped ramp integrated in closed form. The outer halves of the end sets are single ramps.
 // Everything is clipped to the universe [lo, hi].
-double Fis::partition_min_max_centroid(const Firing& f) const {
-  std::array<double, kMaxOutputSets> w{};
-  int first = no_, last = -1;
-  for (int r = 0; r < f.count; ++r) {
-    w[f.set[r]] = f.weight[r];
-    first = std::min(first, f.set[r]);
-    last = std::max(last, f.set[r]);
-  }
+double Fis::partition_min_max_centroid(const SetStrengths& s) const {
+  const std::array<double, kMaxOutputSets>& w = s.w;
+  const int first = s.first, last = s.last;
   double area = 0.0, moment = 0.0;
   // Maps moments in s on [y0, y0 + h] back to y = y0 + h s.
   auto accumulate = [&](const Moments& m, double y0, double h) {
@@ -251,17 +284,45 @@ double Fis::partition_min_max_centroid(const Firing& f) const {
   return area > 0.0 ? moment / area : 0.5 * (out_lo_ + out_hi_);
 }
 
+Fis::SetStrengths Fis::set_strengths(const Firing& f) const {
+  // Only w[0, no_) is read: zeroing those alone, not all kMaxOutputSets, is enough.
+  SetStrengths s;
+  std::fill_n(s.w.begin(), no_, 0.0);
+  s.first = no_, s.last = -1;
+  for (int r = 0; r < f.count; ++r) {
+    s.w[f.set[r]] = f.weight[r];
+    s.first = std::min(s.first, f.set[r]);
+    s.last = std::max(s.last, f.set[r]);
+  }
+  return s;
+}
+
 double Fis::evaluate(double x1, double x2) const {
   x1 = std::clamp(x1, lo_, hi_);
   x2 = std::clamp(x2, lo_, hi_);
   // Only the sets with non-zero membership take part; with a partition that is two per input.
   std::array<int, kMaxInputSets> a1, a2;
   std::array<double, kMaxInputSets> m1, m2;
-  int c1 = 0, c2 = 0;
-  for (int i = 0; i < n1_; ++i)
-    if (const double v = in1_[i](x1); v > 0.0) a1[c1] = i, m1[c1++] = v;
-  for (int j = 0; j < n2_; ++j)
-    if (const double v = in2_[j](x2); v > 0.0) a2[c2] = j, m2[c2++] = v;
+  const int c1 = active_sets(in1_, n1_, input_partition_[0], x1, a1, m1);
+  const int c2 = active_sets(in2_, n2_, input_partition_[1], x2, a2, m2);
+
+  if (partition_min_max_) {
+    // The strengths the Firing below would hold, by the same max(w, min(m1, m2)) in the same
+    // order starting from 0 (so the same bits), written straight to their output sets.
+    SetStrengths s;
+    std::fill_n(s.w.begin(), no_, 0.0);
+    s.first = no_, s.last = -1;
+    for (int p = 0; p < c1; ++p)
+      for (int q = 0; q < c2; ++q) {
+        const int k = rules_[a1[p] * kMaxInputSets + a2[q]];
+        if (k < 0) continue;
+        s.w[k] = std::max(s.w[k], std::min(m1[p], m2[q]));
+        s.first = std::min(s.first, k);
+        s.last = std::max(s.last, k);
+      }
+    if (s.last < 0) return 0.5 * (lo_ + hi_);  // no rule fires, as below
+    return partition_min_max_centroid(s);
+  }
 
   Firing f;
   for (int p = 0; p < c1; ++p)
@@ -289,7 +350,8 @@ double Fis::evaluate(double x1, double x2) const {
     }
     return num / den;
   }
-  return output_partition_ ? partition_min_max_centroid(f) : exact_min_max_centroid(f);
+  return output_partition_ ? partition_min_max_centroid(set_strengths(f))
+                           : exact_min_max_centroid(f);
 }
 
 Fis make_fuzzy_pd_fis(Breakpoints error, Breakpoints rate, Inference inference,
