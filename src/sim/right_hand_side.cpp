@@ -1,6 +1,7 @@
 #include "rrr/sim/right_hand_side.hpp"
 
 #include <Eigen/LU>  // determinant
+#include <cstring>   // memcmp
 
 #include "rrr/model/dynamics.hpp"
 #include "rrr/model/forward_kinematics.hpp"
@@ -41,9 +42,17 @@ void RightHandSide::set_accepted(double t, const Vec3& q, const Configuration& c
   const Mat3 Jx = jacobian_x(m_, c);
   prediction_ = PartialPivLu3(Jx).solve(Mat3(jacobian_q_diagonal(m_, c).asDiagonal()));
   det_sign_a_ = Jx.determinant() < 0.0 ? -1.0 : 1.0;
+  last_solve_.valid = false;  // a new warm start: the next solve may land elsewhere
 }
 
 int RightHandSide::solve_pose(double t, const Vec3& q, Configuration& c) {
+  // The pose is a function of q and the accepted history alone, so the same q (bit for bit)
+  // since the last accepted step has the solution found last: ERKStep evaluates f at a step's
+  // end (the Hermite interpolant's derivative) just before that state's accept.
+  if (last_solve_.valid && std::memcmp(last_solve_.q.data(), q.data(), sizeof(double) * 3) == 0) {
+    c = last_solve_.c;
+    return 0;
+  }
   const Pose guess = p_a_ + prediction_ * (q - q_a_);
   const Elbows e = elbows(m_, q);  // shared by the Newton solve and the configuration
   const NewtonResult fk = forward_kinematics_newton(m_, e, guess);
@@ -64,6 +73,7 @@ int RightHandSide::solve_pose(double t, const Vec3& q, Configuration& c) {
     refuse(t, "assembly mode lost", q, fk.p);
     return 1;
   }
+  last_solve_ = {true, q, c};
   return 0;
 }
 

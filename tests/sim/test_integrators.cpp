@@ -2,6 +2,7 @@
 // kinematics, recoverable failures retried, output samples from the interpolant, zero-order
 // hold restarts, and failure messages that carry the state where they happened.
 #include <cstdio>
+#include <cstring>
 
 #include "rrr/app/assembly.hpp"
 #include "rrr/control/reference.hpp"
@@ -282,4 +283,42 @@ TEST_CASE("A run's statistics add up", "[statistics]") {
   // From the first-order prediction Newton needs two or three steps, one polishing step
   // and the pass that sees the closure (forward_kinematics_newton counts passes).
   REQUIRE(r.newton_iterations <= 6 * r.rhs_evals);
+}
+
+TEST_CASE("An accept at the state of the last evaluation reuses its pose solve bit for bit",
+          "[branch]") {
+  // ERKStep evaluates f at the end of each step (the interpolant's derivative) just before
+  // that state is accepted: the pose there depends on q and the accepted history alone, so
+  // the accept needs no second Newton solve, and gets the same bits as a fresh one.
+  const Manipulator m;
+  const Pose p_a(0.5, 0.2887, 0.0);
+  const Vec3 q_a = inverse_kinematics(m, p_a).q;
+  const auto line = LineTrajectory(1.0, p_a, Pose(0.6, 0.3, 0.1));
+  const ControlLaw law = sine_law(Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero());
+  const Vec3 q = q_a + Vec3(0.01, -0.02, 0.015);
+  const double y[6] = {q(0), q(1), q(2), 0.1, -0.2, 0.3};
+  double ydot[6];
+
+  RightHandSide fresh(m, m, line, law, q_a, p_a);
+  REQUIRE(fresh.accept(0.01, y) == 0);
+  const long newton_alone = fresh.newton_iterations();
+  REQUIRE(newton_alone > 0);
+
+  RightHandSide f(m, m, line, law, q_a, p_a);
+  REQUIRE(f.evaluate(0.01, y, ydot) == 0);
+  const long newton_evaluate = f.newton_iterations();
+  REQUIRE(newton_evaluate == newton_alone);  // the same solve
+  REQUIRE(f.accept(0.01, y) == 0);
+  CHECK(f.newton_iterations() == newton_evaluate);  // the accept reused it
+  CHECK(std::memcmp(f.accepted_pose().data(), fresh.accepted_pose().data(), sizeof(Pose)) == 0);
+  // After the accept the history is new: the same q is solved again from the new warm start.
+  Pose p;
+  REQUIRE(f.pose(0.01, q, p) == 0);
+  CHECK(f.newton_iterations() > newton_evaluate);
+  // A different q since the accept is solved, not taken from the memo.
+  const Vec3 q2 = q + Vec3(1e-3, 0.0, 0.0);
+  const long before = f.newton_iterations();
+  REQUIRE(f.pose(0.011, q2, p) == 0);
+  CHECK(f.newton_iterations() > before);
+  CHECK_FALSE(std::memcmp(p.data(), f.accepted_pose().data(), sizeof(Pose)) == 0);
 }

@@ -106,6 +106,12 @@ class RightHandSide {
   long evaluations_ = 0;
   long newton_iterations_ = 0;
   Refusal refusal_;
+  /// The last successful pose solve since the last accepted step (solve_pose's memo).
+  struct LastSolve {
+    bool valid = false;
+    Vec3 q = Vec3::Zero();
+    Configuration c;
+  } last_solve_;
 };
 
 }  // namespace rrr
