@@ -71,7 +71,8 @@ add_library(rrr_control src/control/trajectory.cpp src/control/reference.cpp
 target_link_libraries(rrr_control PUBLIC rrr_model)
 
 add_library(rrr_sim src/sim/simulator.cpp src/sim/right_hand_side.cpp src/sim/integrators.cpp
-                    src/sim/linear_combination.cpp src/sim/metrics.cpp)
+                    src/sim/linear_combination.cpp src/sim/metrics.cpp
+                    src/sim/huge_page_allocator.cpp)
 target_link_libraries(rrr_sim PUBLIC rrr_control
   PRIVATE SUNDIALS::arkode_${RRR_SUNDIALS_LINK} SUNDIALS::cvode_${RRR_SUNDIALS_LINK}
           SUNDIALS::nvecserial_${RRR_SUNDIALS_LINK} SUNDIALS::sunmatrixdense_${RRR_SUNDIALS_LINK}

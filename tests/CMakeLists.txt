@@ -7,7 +7,7 @@ add_executable(rrr-tests main.cpp
                          control/test_fis.cpp control/test_control.cpp control/test_sensing.cpp
                          sim/test_simulator.cpp sim/test_integrators.cpp sim/test_metrics.cpp
                          sim/test_linear_combination.cpp
-                         sim/test_allocation.cpp
+                         sim/test_allocation.cpp sim/test_huge_page_allocator.cpp
                          tuning/test_ga.cpp tuning/test_ga_operators.cpp tuning/test_auglag.cpp
                          app/test_tune.cpp app/test_tune_faults.cpp
                          io/test_config.cpp io/test_config_walker.cpp io/test_config_schema.cpp

@@ -12,6 +12,7 @@
 #include "rrr/control/trajectory.hpp"
 #include "rrr/model/enum_names.hpp"
 #include "rrr/model/manipulator.hpp"
+#include "rrr/sim/huge_page_allocator.hpp"
 #include "rrr/sim/metrics.hpp"
 
 namespace rrr {
@@ -48,8 +49,8 @@ struct SimulationSettings {
 };
 
 struct SimulationResult {
-  std::vector<Sample> samples;  ///< empty unless keep_samples
-  RunMetrics metrics;           ///< over the output samples computed
+  std::vector<Sample, HugePageAllocator<Sample>> samples;  ///< empty unless keep_samples
+  RunMetrics metrics;                                      ///< over the output samples computed
   bool complete = false;
   std::string status;          ///< "ok", or what stopped the run, when and where
   long rhs_evals = 0;          ///< right-hand sides
