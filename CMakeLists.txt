@@ -25,8 +25,12 @@ find_package(NLopt 2.7 REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)
 if(RRR_STATIC_DEPS)
   set(RRR_SUNDIALS_LINK static)
-  # yaml-cpp's CMake package exports the shared library only; its archive sits beside it.
-  find_library(RRR_YAML_CPP_ARCHIVE NAMES libyaml-cpp.a REQUIRED)
+  # yaml-cpp's CMake package exports the shared library only; its archive sits beside it
+  # (searched there alone, so that another installation's archive is never mixed in).
+  get_target_property(RRR_YAML_CPP_SHARED yaml-cpp LOCATION)
+  get_filename_component(RRR_YAML_CPP_DIR "${RRR_YAML_CPP_SHARED}" DIRECTORY)
+  find_library(RRR_YAML_CPP_ARCHIVE NAMES libyaml-cpp.a HINTS "${RRR_YAML_CPP_DIR}"
+               NO_DEFAULT_PATH REQUIRED)
   add_library(rrr_yaml_cpp INTERFACE)
   target_link_libraries(rrr_yaml_cpp INTERFACE ${RRR_YAML_CPP_ARCHIVE})
   target_include_directories(rrr_yaml_cpp SYSTEM INTERFACE

@@ -23,6 +23,10 @@ target_compile_definitions(rrr-tests PRIVATE
   RRR_SIM_BINARY="$<TARGET_FILE:rrr-sim>"
   RRR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+# How rrr-sim was linked, for the test that checks what it loads (CMakeLists.txt).
+if(RRR_STATIC_DEPS)
+  target_compile_definitions(rrr-tests PRIVATE RRR_STATIC_DEPS)
+endif()
 if(RRR_STATIC_RUNTIME)
   target_compile_definitions(rrr-tests PRIVATE RRR_STATIC_RUNTIME)
 endif()

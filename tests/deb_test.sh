@@ -34,8 +34,9 @@ dpkg-deb --extract "$deb" "$scratch/root"
 # come from a package that Depends names. rrr-sim links SUNDIALS, yaml-cpp and the C++ runtime
 # in (unless built with RRR_STATIC_DEPS=OFF); the MPI module needs Open MPI's.
 packages=(python3)
-for program in "$scratch"/root/usr/bin/rrr-sim "$scratch"/root/usr/lib/rrr-sim/*.so; do
-  [[ -f $program ]] || continue
+[[ -x "$scratch"/root/usr/bin/rrr-sim ]] || fail "no usr/bin/rrr-sim in the package"
+while IFS= read -r -d '' program; do
+  [[ $(head -c 4 "$program" | od -An -c | tr -d ' ') == '177ELF' ]] || continue  # ELF files only
   while read -r path; do
     # merged /usr: dpkg knows a library by the path the package installed, /lib or /usr/lib
     owner=$(dpkg -S "$path" 2>/dev/null || dpkg -S "${path/#\/usr\/lib\//\/lib\/}" 2>/dev/null ||
@@ -44,7 +45,7 @@ for program in "$scratch"/root/usr/bin/rrr-sim "$scratch"/root/usr/lib/rrr-sim/*
   done < <(ldd "$program" | awk -v needed="$(objdump -p "$program" | awk '$1 == "NEEDED" {print $2}')" \
              'BEGIN {split(needed, n, "\n"); for (k in n) direct[n[k]] = 1}
               $2 == "=>" && $3 ~ /^\// && ($1 in direct) {print $3}')
-done
+done < <(find "$scratch/root" -type f -print0)
 for package in $(printf '%s\n' "${packages[@]}" | sort -u); do
   grep -q "\b$package\b" <<<"$depends" || fail "Depends lacks $package: $depends"
 done

@@ -48,7 +48,8 @@ void RightHandSide::set_accepted(double t, const Vec3& q, const Configuration& c
 int RightHandSide::solve_pose(double t, const Vec3& q, Configuration& c) {
   // The pose is a function of q and the accepted history alone, so the same q (bit for bit)
   // since the last accepted step has the solution found last: ERKStep evaluates f at a step's
-  // end (the Hermite interpolant's derivative) just before that state's accept.
+  // end (the Hermite interpolant's derivative) just before that state's accept, and an output
+  // row at the accepted state comes just before the next step's first stage.
   if (last_solve_.valid && std::memcmp(last_solve_.q.data(), q.data(), sizeof(double) * 3) == 0) {
     c = last_solve_.c;
     return 0;

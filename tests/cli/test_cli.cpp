@@ -401,20 +401,33 @@ TEST_CASE("ik, fk and fis refuse a wrong type in a part they do not use, not its
   CHECK(rrr_sim("fis export " + cfg + " --format fll -o -").status == 0);
 }
 
-TEST_CASE("rrr-sim loads no shared library it links statically", "[cli]") {
-#ifndef RRR_STATIC_RUNTIME
-  rrr::test::missing_peer("built with shared dependencies (RRR_STATIC_DEPS=OFF or a sanitizer)");
-#else
+TEST_CASE("rrr-sim loads the shared libraries of its build and no others", "[cli]") {
   // The dynamic loader's work is paid by every process before it starts (docs/performance.md):
-  // SUNDIALS, yaml-cpp and the C++ runtime are linked in, only C libraries stay shared.
+  // by default SUNDIALS, yaml-cpp and the C++ runtime are linked in, only C libraries stay
+  // shared; the sanitizer builds keep the shared C++ runtime, RRR_STATIC_DEPS=OFF all shared.
   const Outcome ldd = sh(std::string("ldd ") + RRR_SIM_BINARY);
   REQUIRE(ldd.status == 0);
+  INFO(ldd.out);
   CHECK(ldd.out.find("libc.so") != std::string::npos);  // ldd did list the shared libraries
-  for (const char* linked_in : {"libstdc++", "libgcc_s", "libsundials", "libyaml-cpp"}) {
-    INFO(linked_in << " in\n" << ldd.out);
-    CHECK(ldd.out.find(linked_in) == std::string::npos);
+  CHECK(ldd.out.find("libnlopt") != std::string::npos);
+#ifdef RRR_STATIC_DEPS
+  const bool static_deps = true;
+#else
+  const bool static_deps = false;
+#endif
+#ifdef RRR_STATIC_RUNTIME
+  const bool static_runtime = true;
+#else
+  const bool static_runtime = false;
+#endif
+  for (const char* dep : {"libsundials", "libyaml-cpp"}) {
+    INFO(dep);
+    CHECK((ldd.out.find(dep) == std::string::npos) == static_deps);
+  }
+  for (const char* runtime : {"libstdc++", "libgcc_s"}) {
+    INFO(runtime);
+    CHECK((ldd.out.find(runtime) == std::string::npos) == static_runtime);
   }
   const Outcome version = sh(std::string(RRR_SIM_BINARY) + " --version");
   CHECK(version.status == 0);
-#endif
 }
