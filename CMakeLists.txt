@@ -25,6 +25,11 @@ find_package(NLopt 2.7 REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)
 if(RRR_STATIC_DEPS)
   set(RRR_SUNDIALS_LINK static)
+  # SUNDIALS 6.4's export links its static dense linear solver to the *shared* dense matrix
+  # (SUNDIALSTargets.cmake); the static one it needs is linked anyway, but a link that keeps
+  # every listed library (the sanitizer build's) would load the shared one after all.
+  set_property(TARGET SUNDIALS::sunlinsoldense_static PROPERTY INTERFACE_LINK_LIBRARIES
+               "$<LINK_ONLY:-lm>;SUNDIALS::sunmatrixdense_static")
   # yaml-cpp's CMake package exports the shared library only; its archive sits beside it
   # (searched there alone, so that another installation's archive is never mixed in).
   get_target_property(RRR_YAML_CPP_SHARED yaml-cpp LOCATION)
