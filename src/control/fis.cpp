@@ -285,15 +285,9 @@ double Fis::partition_min_max_centroid(const SetStrengths& s) const {
 }
 
 Fis::SetStrengths Fis::set_strengths(const Firing& f) const {
-  // Only w[0, no_) is read: zeroing those alone, not all kMaxOutputSets, is enough.
-  SetStrengths s;
-  std::fill_n(s.w.begin(), no_, 0.0);
-  s.first = no_, s.last = -1;
-  for (int r = 0; r < f.count; ++r) {
-    s.w[f.set[r]] = f.weight[r];
-    s.first = std::min(s.first, f.set[r]);
-    s.last = std::max(s.last, f.set[r]);
-  }
+  // Each set is once in f, with a positive weight: max(0, weight) is the weight itself.
+  SetStrengths s(no_);
+  for (int r = 0; r < f.count; ++r) s.raise(f.set[r], f.weight[r]);
   return s;
 }
 
@@ -309,17 +303,11 @@ double Fis::evaluate(double x1, double x2) const {
   if (partition_min_max_) {
     // The strengths the Firing below would hold, by the same max(w, min(m1, m2)) in the same
     // order starting from 0 (so the same bits), written straight to their output sets.
-    SetStrengths s;
-    std::fill_n(s.w.begin(), no_, 0.0);
-    s.first = no_, s.last = -1;
+    SetStrengths s(no_);
     for (int p = 0; p < c1; ++p)
-      for (int q = 0; q < c2; ++q) {
-        const int k = rules_[a1[p] * kMaxInputSets + a2[q]];
-        if (k < 0) continue;
-        s.w[k] = std::max(s.w[k], std::min(m1[p], m2[q]));
-        s.first = std::min(s.first, k);
-        s.last = std::max(s.last, k);
-      }
+      for (int q = 0; q < c2; ++q)
+        if (const int k = rules_[a1[p] * kMaxInputSets + a2[q]]; k >= 0)
+          s.raise(k, std::min(m1[p], m2[q]));
     if (s.last < 0) return 0.5 * (lo_ + hi_);  // no rule fires, as below
     return partition_min_max_centroid(s);
   }

@@ -3,6 +3,7 @@
 // (model.md section 5). Evaluation allocates nothing and visits only the rules that fire.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -95,6 +96,14 @@ class Fis {
   /// Each output set's strength w[0, no_) (0 when it does not fire) and the range
   /// [first, last] of the fired ones.
   struct SetStrengths {
+    /// No set fires: w[0, n) zero (only those are read), an empty range.
+    explicit SetStrengths(int n) : first(n), last(-1) { std::fill_n(w.begin(), n, 0.0); }
+    /// Set k fires with strength v: min-max aggregation keeps the largest.
+    void raise(int k, double v) {
+      w[k] = std::max(w[k], v);
+      first = std::min(first, k);
+      last = std::max(last, k);
+    }
     std::array<double, kMaxOutputSets> w;
     int first, last;
   };
