@@ -11,8 +11,9 @@ namespace {
 /// The x86-64 transparent huge page (the kernel's HPAGE_PMD_SIZE).
 constexpr size_t kHugePage = size_t(2) << 20;
 
-size_t whole_huge_pages(size_t bytes) {
-  return (bytes + kHugePage - 1) / kHugePage * kHugePage;
+/// x rounded up to a multiple of kHugePage.
+std::uintptr_t whole_huge_pages(std::uintptr_t x) {
+  return (x + kHugePage - 1) / kHugePage * kHugePage;
 }
 }  // namespace
 
@@ -24,9 +25,9 @@ void* map_huge_pages(size_t bytes) {
       ::mmap(nullptr, size + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (raw == MAP_FAILED) throw std::bad_alloc();
   const auto start = reinterpret_cast<std::uintptr_t>(raw);
-  const std::uintptr_t aligned = (start + kHugePage - 1) / kHugePage * kHugePage;
+  const std::uintptr_t aligned = whole_huge_pages(start);
   if (aligned > start) ::munmap(raw, aligned - start);
-  const size_t tail = start + size + kHugePage - (aligned + size);
+  const size_t tail = start + kHugePage - aligned;  // the mapping's end minus the block's
   if (tail > 0) ::munmap(reinterpret_cast<void*>(aligned + size), tail);
   void* block = reinterpret_cast<void*>(aligned);
   // Advice only: without transparent huge pages ("never") the block has ordinary pages.
