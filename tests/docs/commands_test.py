@@ -107,7 +107,9 @@ def prepare(part):
         words = part.split()
         changed = REWRITTEN
     if "tune" in words and not FULL_TUNES and not ({"--population", "--generations"} & set(words)):
-        part += " " + " ".join(FAST_TUNE)
+        # Appended to the tune's own arguments: before a `; echo "exit status $?"` that follows.
+        command, sep, rest = part.partition(";")
+        part = command.rstrip() + " " + " ".join(FAST_TUNE) + (sep + rest if sep else "")
         changed = changed or BUDGET
     if "/tmp/" in part:  # a documented scratch path: keep it inside this test's folder
         part = part.replace("/tmp/", "tmp/")

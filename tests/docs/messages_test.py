@@ -8,8 +8,8 @@ quoted as a code span in double quotes, `"..."`, where `...` stands for a part t
 ..."`). Such spans are taken from the prose of README.md and docs/*.md (not from fenced
 blocks, whose transcripts tests/docs/commands_test.py compares with the program's output).
 Each fixed part between the `...`s must lie within one string literal of src/ or include/
-(adjacent literals joined, as the compiler joins them; printf formats such as "%s at t=%.6g s"
-hold their fixed parts), so a message reworded or removed in the code fails here until the
+(adjacent literals joined, as the compiler joins them, and so are literals added by `+`;
+printf formats such as "%s at t=%.6g s" hold their fixed parts), so a message reworded or removed in the code fails here until the
 documents follow.
 
     tests/docs/messages_test.py SOURCE_DIR
@@ -23,9 +23,10 @@ source = os.path.abspath(sys.argv[1])
 DOCUMENTS = ["README.md"] + sorted(
     os.path.join("docs", f) for f in os.listdir(os.path.join(source, "docs")) if f.endswith(".md"))
 PLACEHOLDER = "..."
-# A C++ string literal (no raw strings in the code base), and literals separated by blanks only.
+# A C++ string literal (no raw strings in the code base), and literals separated by blanks
+# only or by a `+` (a std::string built of literals: `s + ", an input of this " + "command ("`).
 LITERAL = re.compile(r'"((?:[^"\\\n]|\\.)*)"')
-ADJACENT = re.compile(r'"((?:[^"\\\n]|\\.)*)"(?:\s*"((?:[^"\\\n]|\\.)*)")+')
+ADJACENT = re.compile(r'"((?:[^"\\\n]|\\.)*)"(?:\s*\+?\s*"((?:[^"\\\n]|\\.)*)")+')
 # A code span of the convention: one backtick, a double quote, ..., a double quote, a backtick.
 QUOTED = re.compile(r'`"([^`]*)"`')
 
@@ -50,14 +51,18 @@ def literals():
 
 
 def quoted_messages(path):
-    """(line number, message) of each message quoted in the prose of a document."""
-    found, fenced = [], False
-    for n, line in enumerate(open(os.path.join(source, path), encoding="utf-8"), 1):
+    """(line number, message) of each message quoted in the prose of a document. A span may
+    run over a line break (the prose is wrapped): its line breaks and indentation count as one
+    blank, as they do in the rendered document."""
+    prose, fenced = [], False
+    for line in open(os.path.join(source, path), encoding="utf-8"):
         if line.startswith("```"):
             fenced = not fenced
-        elif not fenced:
-            found.extend((n, m) for m in QUOTED.findall(line))
-    return found
+            line = "\n"
+        prose.append("\n" if fenced else line)
+    text = "".join(prose)
+    return [(text.count("\n", 0, m.start()) + 1, re.sub(r"\s*\n\s*", " ", m.group(1)))
+            for m in QUOTED.finditer(text)]
 
 
 def fixed_parts(message):
