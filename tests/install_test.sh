@@ -49,6 +49,24 @@ clean "$prefix-moved/bin/rrr-sim-sweep" -j 1 -o "$out/sweep" "10" "1" -- \
   --set trajectory.duration=0.05 >/dev/null || fail "installed rrr-sim-sweep failed"
 [[ $(wc -l <"$out/sweep/sweep.csv") -ge 2 ]] || fail "no sweep.csv rows"
 
+# The MPI module as installed (the .deb only suggests Open MPI): where this build has it and
+# mpirun is installed, the installed rrr-sim under 2 ranks tunes exactly as its threaded run.
+module=$(find "$prefix-moved" -name rrr-sim-mpi.so -print -quit)
+if [[ -n $module ]] && command -v mpirun >/dev/null; then
+  tune=(tune -q --threads 1 --population 8 --generations 2 --set trajectory.duration=0.3
+        --set simulation.output_dt=2e-3)
+  clean "$prefix-moved/bin/rrr-sim" "${tune[@]}" -o "$out/tune1" >/dev/null ||
+    fail "installed rrr-sim tune failed"
+  # As root Open MPI wants to be told; LeakSanitizer (an ASan build) would report its allocations.
+  clean OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ASAN_OPTIONS=detect_leaks=0 \
+    timeout 120 mpirun --oversubscribe -np 2 "$prefix-moved/bin/rrr-sim" "${tune[@]}" \
+    -o "$out/tune2" >/dev/null || fail "installed rrr-sim under mpirun -np 2 failed"
+  cmp -s "$out/tune1/history.csv" "$out/tune2/history.csv" ||
+    fail "the installed MPI tune's history.csv differs from the threaded one's"
+else
+  echo "install test: warning: no MPI module or no mpirun: the installed MPI module is not run" >&2
+fi
+
 # The completion offers the commands, a command's flags, the words a flag takes, --set's keys
 # and a choice key's words, all read from the program (the script holds no word list).
 completion=$prefix-moved/share/bash-completion/completions/rrr-sim
