@@ -3,7 +3,7 @@
 # CTest: `cmake --install BUILD --prefix P` into a scratch prefix, then the installed tool as a
 # user has it: rrr-sim run with an installed config, rrr-sim-plot finding the installed
 # rrr-sim (no build folder, no PATH entry, even after the prefix moved), rrr-sim-sweep, the man
-# page and the completions.
+# page, the completions and, where built, the MPI module under mpirun.
 #   tests/install_test.sh BUILD_DIR SCRATCH_DIR
 set -euo pipefail
 build=$1 scratch=$2
