@@ -42,8 +42,9 @@ if(RRR_STATIC_RUNTIME)
 endif()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 add_dependencies(rrr-tests rrr-sim)
-# The exhaustive proofs of the tune on three cases (minutes): opt-in, label `slow`.
-option(RRR_SLOW_TESTS "register the slow exhaustive tuning tests (ctest -L slow)" OFF)
+# The slow tests (minutes), opt-in, label `slow`: the exhaustive proofs of the tune on three
+# cases here, the whole kill sweep below.
+option(RRR_SLOW_TESTS "register the slow tests: the exhaustive tuning proofs, the whole kill sweep (ctest -L slow)" OFF)
 if(RRR_SLOW_TESTS)
   add_test(NAME tuning.exhaustive COMMAND rrr-tests "[exhaustive]")
   set_tests_properties(tuning.exhaustive PROPERTIES LABELS slow)
@@ -76,7 +77,6 @@ add_test(NAME scripts.animation
 add_test(NAME tune.kill_sweep
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_sweep.sh $<TARGET_FILE:rrr-sim>
                  ${CMAKE_CURRENT_BINARY_DIR}/tmp/kill-sweep)
-option(RRR_SLOW_TESTS "Also the slow tests (the whole kill sweep)" OFF)
 if(RRR_SLOW_TESTS)
   add_test(NAME tune.kill_sweep.full
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_sweep.sh $<TARGET_FILE:rrr-sim>

@@ -102,6 +102,11 @@ void setup_tune(CLI::App& app, Action& action) {
                            "breakpoint sets (pareto.csv's columns, the warm start between "
                            "points) (got " +
                            enum_name(config.tuning.genes) + ")"});
+      // After --algorithm: the algorithm that runs decides whether a polish is ignored.
+      if (config.tuning.algorithm == SearchAlgorithm::Ga && config.tuning.polish != Polish::None)
+        config.warnings.push_back(config_key_place(opt->config, opt->sets, "tuning.polish") +
+                                  ": tuning.polish is ignored by the ga (it polishes an NLopt "
+                                  "algorithm's result)");
       for (const std::string& w : config.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
       TuneOptions t;
       t.dir = output->count() > 0 ? opt->dir : "results/tune";

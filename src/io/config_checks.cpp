@@ -262,11 +262,6 @@ struct Checker {
       fail("tuning.crossover_fraction",
            "must be <= 1 (got " + format_number(t.crossover_fraction) + ")");
     if (t.bits > kMaxBits) fail("tuning.bits", "must be <= " + std::to_string(kMaxBits));
-    if (t.algorithm == SearchAlgorithm::Ga && t.polish != Polish::None &&
-        w.use == ConfigUse::Everything)
-      w.notes.push_back(w.where(node_at(root, "tuning.polish"), "tuning.polish") +
-                        ": tuning.polish is ignored by the ga (it polishes an NLopt algorithm's "
-                        "result)");
     // The grid k 2^-bits holds 2^bits - 1 points inside (0, 1); 0 < S1 < S2 < 1 needs two, so
     // one bit leaves a search space without a single feasible point (the GA could never start).
     if (t.bits == 1 && t.genes != TunedGenes::Scaling)

@@ -362,6 +362,12 @@ TEST_CASE("Every value a checkpoint holds is checked on --resume: exit 2 naming 
         {"penalty negative", with_word(state, lines_after(state, ga_at, 1), 2, "-0x1p+0"),
          "the penalty is -1", line_of(good, state_at + lines_after(state, ga_at, 1))},
     };
+    // The random generator's state (the record's third line) in the one state it never leaves.
+    const size_t rng_at = lines_after(state, ga_at, 2), rng_end = state.find('\n', rng_at);
+    cases.push_back({"random state all zero",
+                     state.substr(0, rng_at) + "0 0 0 0" + state.substr(rng_end),
+                     "the random state is all zero (xoshiro256** never leaves it)",
+                     line_of(good, state_at + rng_at)});
     // The GA record's best feasible individual (after the population and its flag line).
     const size_t ga_best = lines_after(state, ga_at, 4 + 4 + 1);
     REQUIRE(state.compare(lines_after(state, ga_at, 4 + 4), 16, "best_feasible 1\n") == 0);

@@ -211,6 +211,34 @@ TEST_CASE("ik and fk answer in the interface's format", "[cli]") {
   CHECK(rrr_sim("ik 0.5 0.3").status == 2);
 }
 
+TEST_CASE("tuning.polish with the ga is a warning, judged by the algorithm that runs", "[cli]") {
+  const std::string warning =
+      ": tuning.polish is ignored by the ga (it polishes an NLopt "
+      "algorithm's result)";
+  const std::string small = " --set trajectory.duration=0.2 --population 4 --generations 1 -q -o ";
+  const std::string cfg = tmp("polish.yaml");
+  std::ofstream(cfg) << "tuning: {algorithm: ga, polish: cobyla}\n";
+  // The file's ga with its polish: the warning names the key's place.
+  Outcome o = rrr_sim("tune " + cfg + small + tmp("polish-file"));
+  REQUIRE(o.status == 0);
+  CHECK(o.err == "warning: " + cfg + ":1:33" + warning + "\n");
+  // --algorithm isres over the file's ga: the polish is used, no warning.
+  o = rrr_sim("tune " + cfg + " --algorithm isres" + small + tmp("polish-isres"));
+  REQUIRE(o.status == 0);
+  CHECK(o.err.find("tuning.polish") == std::string::npos);
+  // The default ga with a --set polish: the warning names the --set.
+  o = rrr_sim("tune --set tuning.polish=bobyqa" + small + tmp("polish-set"));
+  REQUIRE(o.status == 0);
+  CHECK(o.err == "warning: --set tuning.polish=bobyqa" + warning + "\n");
+  // --algorithm ga over a file's isres with a polish: warned too.
+  std::ofstream(cfg) << "tuning: {algorithm: isres, polish: cobyla}\n";
+  o = rrr_sim("tune " + cfg + " --algorithm ga" + small + tmp("polish-ga"));
+  REQUIRE(o.status == 0);
+  CHECK(o.err == "warning: " + cfg + ":1:36" + warning + "\n");
+  // No polish: no warning.
+  CHECK(rrr_sim("tune" + small + tmp("polish-none")).err.find("polish") == std::string::npos);
+}
+
 TEST_CASE("rrr-sim config prints configs/paper.yaml", "[cli]") {
   CHECK(rrr_sim("config").out == slurp(std::string(RRR_SOURCE_DIR) + "/configs/paper.yaml"));
 }
@@ -422,8 +450,9 @@ TEST_CASE("ik, fk and fis refuse a wrong type in a part they do not use, not its
   CHECK(rrr_sim("fis export " + cfg + " --format fll -o -").status == 0);
 }
 
-TEST_CASE("The --set option works on every command that reads a config, as the same value in a file",
-          "[cli]") {
+TEST_CASE(
+    "The --set option works on every command that reads a config, as the same value in a file",
+    "[cli]") {
   // Each command's answer with --set is the answer with the value written into a config file,
   // and differs from the default's (so the --set was not ignored).
   const std::string file = tmp("set.yaml");

@@ -116,19 +116,6 @@ TEST_CASE("A file of several YAML documents is refused at the second one's line"
   CHECK(errors_of("---\nmanipulator:\n  l1: 0.4\n...\n").empty());
 }
 
-TEST_CASE("tuning.polish with the ga is a warning: the ga ignores it", "[config]") {
-  const Config ga = parse_config("tuning: {algorithm: ga, polish: cobyla}\n", "x.yaml", ".", {});
-  REQUIRE(ga.warnings.size() == 1);
-  CHECK(ga.warnings.front() ==
-        "x.yaml:1:33: tuning.polish is ignored by the ga (it polishes an NLopt algorithm's "
-        "result)");
-  // An NLopt algorithm polishes: no warning; nor without a polish.
-  CHECK(parse_config("tuning: {algorithm: isres, polish: cobyla}\n", "x.yaml", ".", {})
-            .warnings.empty());
-  CHECK(
-      parse_config("tuning: {algorithm: ga, polish: none}\n", "x.yaml", ".", {}).warnings.empty());
-}
-
 TEST_CASE("simulation.max_steps is a key of the schema: read, written, listed",
           "[config][budget]") {
   const Config c = parse_config("simulation: {max_steps: 5000}\n", "x.yaml", ".", {});

@@ -140,6 +140,10 @@ struct ValueCheck {
     positive(line + 1, "the penalty", s.penalty);
     positive(line + 1, "the mutation step", s.step);
     finite(line + 1, "the best score", s.best_score);
+    // xoshiro256**'s one state it never leaves: all-zero gives 0 for ever (seed_state never
+    // makes it), so every draw of the resumed run would be the same.
+    if (s.rng[0] == 0 && s.rng[1] == 0 && s.rng[2] == 0 && s.rng[3] == 0)
+      fail(line + 2, "the random state is all zero (xoshiro256** never leaves it)");
     for (size_t k = 0; k < s.population.size(); ++k)
       individual(line + 4 + k, line + 4 + k, "individual " + std::to_string(k + 1),
                  s.population[k]);
