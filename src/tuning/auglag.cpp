@@ -58,6 +58,14 @@ std::vector<double> last(const std::vector<double>& v, size_t n) {
   return std::vector<double>(v.end() - long(std::min(v.size(), n + 1)), v.end());
 }
 
+/// Appends x and keeps only the last `n + 1` entries: all that the stall tests read (`last`,
+/// and a size above n), so that the state, and the checkpoint that holds it, does not grow
+/// with the generations.
+void append_to_window(std::vector<double>& v, double x, size_t n) {
+  v.push_back(x);
+  if (v.size() > n + 1) v.erase(v.begin(), v.end() - long(n + 1));
+}
+
 }  // namespace
 
 AugmentedLagrangianGa::AugmentedLagrangianGa(Problem problem, Options options)
@@ -102,8 +110,8 @@ AuglagState AugmentedLagrangianGa::start(Evaluator& evaluator,
 void AugmentedLagrangianGa::advance(AuglagState& s, Evaluator& evaluator) const {
   ga_.advance(s.ga, evaluator, [&](const Evaluation& e) { return theta(s, e); });
   keep_best_feasible(s);
-  s.theta_best.push_back(theta(s, least_theta(*this, s).e));
   const int window = subproblem_window(ga_.options());
+  append_to_window(s.theta_best, theta(s, least_theta(*this, s).e), size_t(window));
   if (int(s.theta_best.size()) > window &&
       average_relative_change(last(s.theta_best, size_t(window))) <=
           ga_.options().function_tolerance)
@@ -116,7 +124,7 @@ void AugmentedLagrangianGa::end_subproblem(AuglagState& s) const {
   const Evaluation& e = least_theta(*this, s).e;
   // MATLAB's outer iteration ends here: its stall test watches this Theta (of the
   // subproblem just solved) and whether its minimiser is feasible.
-  s.outer_theta.push_back(theta(s, e));
+  append_to_window(s.outer_theta, theta(s, e), size_t(ga_.options().stall_generations));
   s.outer_feasible = e.violation <= 0.0;
   const std::vector<double> sh = shifts(s);
   std::vector<double> lambda_bar(s.lambda.size());

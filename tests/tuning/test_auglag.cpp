@@ -235,15 +235,45 @@ TEST_CASE("ALGA stops by MATLAB's outer-iteration stall test, not on a stalled b
   o.generations = 1000;
   o.stall_generations = 6;
   const AugmentedLagrangianGa a(box({0.0}, {1.0}), o);
-  const AuglagState s = solve(a, ev);
+  // Every subproblem's Theta, as it ends: the state keeps only the stall test's window.
+  std::vector<double> outer;
+  AuglagState s = a.start(ev);
+  while (!a.finished(s)) {
+    const int subproblems = s.subproblem;
+    a.advance(s, ev);
+    if (s.subproblem > subproblems) outer.push_back(s.outer_theta.back());
+  }
   CHECK(s.ga.generation > o.stall_generations + 1);
   CHECK(s.ga.generation < o.generations);  // it converged, by the outer test
-  REQUIRE(int(s.outer_theta.size()) > o.stall_generations);
+  REQUIRE(int(outer.size()) > o.stall_generations + 1);
   CHECK(s.outer_feasible);
-  const std::vector<double> window(s.outer_theta.end() - o.stall_generations - 1,
-                                   s.outer_theta.end());
+  // The state's window is the last stall_generations + 1 of them.
+  CHECK(s.outer_theta == std::vector<double>(outer.end() - o.stall_generations - 1, outer.end()));
+  const std::vector<double> window(outer.end() - o.stall_generations - 1, outer.end());
   CHECK(average_relative_change(window) <= o.function_tolerance);
-  const std::vector<double> before(s.outer_theta.end() - o.stall_generations - 2,
-                                   s.outer_theta.end() - 1);
+  const std::vector<double> before(outer.end() - o.stall_generations - 2, outer.end() - 1);
   CHECK(average_relative_change(before) > o.function_tolerance);  // and not a subproblem earlier
+}
+
+TEST_CASE("ALGA's state, and so its checkpoint, does not grow with the generations", "[auglag]") {
+  // A tolerance that no change meets: the subproblem never ends, and every generation appends
+  // its best Theta to the subproblem's stall record (the outer record's bound: above).
+  FunctionEvaluator ev([](const Genes& x) { return constrained(1.0 + x[0], {x[0] - 0.5}); });
+  Options o;
+  o.population = 6;
+  o.generations = 100000;
+  o.stall_generations = 8;
+  o.function_tolerance = -1.0;
+  const AugmentedLagrangianGa a(box({0.0}, {1.0}), o);
+  AuglagState s = a.start(ev);
+  auto run_to = [&](int generation) {
+    while (s.ga.generation < generation) a.advance(s, ev);
+    return serialise(s).size();
+  };
+  const size_t at_100 = run_to(100), at_400 = run_to(400);
+  INFO(at_100 << " vs " << at_400 << " bytes");
+  CHECK(s.subproblem == 0);
+  CHECK(s.theta_best.size() <= size_t(o.stall_generations) + 1);
+  // The same records' sizes: only the digits of the counters differ.
+  CHECK(at_400 <= at_100 + 16);
 }
