@@ -421,6 +421,16 @@ TEST_CASE("Every value a checkpoint holds is checked on --resume: exit 2 naming 
       CHECK(o.err.rfind("error: " + path + ":" + std::to_string(c.line) + ": " + c.says, 0) == 0);
       CHECK(std::count(o.err.begin(), o.err.end(), '\n') == 1);
     }
+    // A kept least-torque candidate, which only a --pareto point keeps (this tune: none).
+    const size_t kept_at = good.find("\nkept 0\n");
+    REQUIRE(kept_at != std::string::npos);
+    spit(path, good.substr(0, kept_at) + "\nkept 7\n0x0p+0\n" + good.substr(kept_at + 8));
+    const Outcome kept = tune_cli("--resume " + args);
+    INFO(kept.err);
+    CHECK(kept.status == 2);
+    CHECK(kept.err == "error: " + path +
+                          ": holds a kept least-torque candidate, which only a --pareto point "
+                          "keeps; run without --resume to start over\n");
     spit(path, good);  // and the good one still resumes
     CHECK(tune_cli("--resume " + args).status == 0);
   }

@@ -60,7 +60,12 @@ SearchResult run(const Solver& solver, State state, Deserialise deserialise,
         },
         [&] { return solver.report(state).generation; });
     check_state_values(checkpoint, parts.state_line, parts.state, state, space, tc.bits);
-    if (out.restore) out.restore(parts.kept);
+    if (out.restore)
+      out.restore(parts.kept);
+    else if (!parts.kept.empty())  // only a Pareto point keeps a candidate: not this tune's
+      throw OutputError(checkpoint +
+                        ": holds a kept least-torque candidate, which only a --pareto point "
+                        "keeps; run without --resume to start over");
     history.resume(parts.history);  // rows after the checkpoint's generation are cut off
   } else {
     state = solver.start(evaluator, out.initial);
