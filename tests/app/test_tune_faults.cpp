@@ -362,6 +362,12 @@ TEST_CASE("Every value a checkpoint holds is checked on --resume: exit 2 naming 
         {"penalty negative", with_word(state, lines_after(state, ga_at, 1), 2, "-0x1p+0"),
          "the penalty is -1", line_of(good, state_at + lines_after(state, ga_at, 1))},
     };
+    // The random generator's state (the record's third line) in the one state it never leaves.
+    const size_t rng_at = lines_after(state, ga_at, 2), rng_end = state.find('\n', rng_at);
+    cases.push_back({"random state all zero",
+                     state.substr(0, rng_at) + "0 0 0 0" + state.substr(rng_end),
+                     "the random state is all zero (xoshiro256** never leaves it)",
+                     line_of(good, state_at + rng_at)});
     // The GA record's best feasible individual (after the population and its flag line).
     const size_t ga_best = lines_after(state, ga_at, 4 + 4 + 1);
     REQUIRE(state.compare(lines_after(state, ga_at, 4 + 4), 16, "best_feasible 1\n") == 0);
@@ -415,6 +421,16 @@ TEST_CASE("Every value a checkpoint holds is checked on --resume: exit 2 naming 
       CHECK(o.err.rfind("error: " + path + ":" + std::to_string(c.line) + ": " + c.says, 0) == 0);
       CHECK(std::count(o.err.begin(), o.err.end(), '\n') == 1);
     }
+    // A kept least-torque candidate, which only a --pareto point keeps (this tune: none).
+    const size_t kept_at = good.find("\nkept 0\n");
+    REQUIRE(kept_at != std::string::npos);
+    spit(path, good.substr(0, kept_at) + "\nkept 7\n0x0p+0\n" + good.substr(kept_at + 8));
+    const Outcome kept = tune_cli("--resume " + args);
+    INFO(kept.err);
+    CHECK(kept.status == 2);
+    CHECK(kept.err == "error: " + path +
+                          ": holds a kept least-torque candidate, which only a --pareto point "
+                          "keeps; run without --resume to start over\n");
     spit(path, good);  // and the good one still resumes
     CHECK(tune_cli("--resume " + args).status == 0);
   }
