@@ -587,10 +587,13 @@ OBJECTIVE_UNITS = {"max_e_xy": ("mm", 1e3), "rms_e_xy": ("mm", 1e3), "iae_xy": (
 
 def read_history(path):
     """history.csv's columns; an empty cell (mean_fitness of a generation without a feasible
-    candidate) is None."""
+    candidate) is None. A history of the header alone (an NLopt tune writes it at its start, so
+    one killed before its first batch leaves that) has every column empty."""
     with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) if r[k] not in ("", None) else None for r in rows] for k in rows[0]}
+        reader = csv.DictReader(f)
+        rows = list(reader)
+        header = reader.fieldnames or []
+    return {k: [float(r[k]) if r[k] not in ("", None) else None for r in rows] for k in header}
 
 
 def tuning_objective(result):
@@ -609,6 +612,10 @@ def convergence(out, result):
     (a gap where none is feasible); a log axis only when they span more than a factor 30."""
     path = os.path.join(result, "history.csv")
     h = read_history(path)
+    if not h.get("generation"):
+        print(f"plot.py: {path}: no generation yet (the header alone: a tune stopped before its "
+              "first generation or batch): no convergence plot", file=sys.stderr)
+        return
     if not any(v is not None for v in h.get("best_fitness", [])):
         print(f"plot.py: {path}: no generation has a feasible candidate (best_fitness is empty): "
               "no convergence plot", file=sys.stderr)

@@ -97,6 +97,28 @@ TEST_CASE("plot.py on a tune that found nothing says so, without a traceback", "
   CHECK_FALSE(fs::exists(dir + "/plots/convergence.png"));
 }
 
+TEST_CASE("plot.py on a tune's history of the header alone says so, without a traceback",
+          "[scripts]") {
+  if (sh("/usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null") != 0) {
+    rrr::test::missing_peer(
+        "python3-matplotlib not installed: plots not checked (scripts/setup.sh --test)");
+    return;
+  }
+  // An NLopt tune writes history.csv's header at its start: one killed before its first batch
+  // leaves the header alone. Here a finished tune's history cut back to that.
+  const std::string dir = tmp("header-only");
+  REQUIRE(sh(kBin + " tune -q -o " + dir +
+             " --set trajectory.duration=0.3 --population 4 --generations 1 2>/dev/null") == 0);
+  const std::string history = rrr::test::slurp(dir + "/history.csv");
+  std::ofstream(dir + "/history.csv") << history.substr(0, history.find('\n') + 1);
+  CHECK(sh(kScripts + "/plot.py " + dir + " --rrr-sim " + kBin + " 2>" + dir + ".err") == 0);
+  const std::string said = rrr::test::slurp(dir + ".err");
+  INFO(said);
+  CHECK(said.find("no generation yet") != std::string::npos);
+  CHECK(said.find("Traceback") == std::string::npos);
+  CHECK_FALSE(fs::exists(dir + "/plots/convergence.png"));
+}
+
 TEST_CASE("plot.py without matplotlib and numpy says in one line what to install, exit 2",
           "[scripts]") {
   // python3 -S: the interpreter without its site packages (Debian's dist-packages), so the
