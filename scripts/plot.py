@@ -58,13 +58,21 @@ MANIFEST = ".rrr-sim"
 MANIFEST_HEADER = "rrr-sim manifest 1"
 
 
+RESULT_COMMANDS = ("run", "tune", "pareto")
+PLOT_COMMAND = "plot"  # the manifest of an --out folder outside the result
+
+
 class ResultFolder:
     """An rrr-sim output folder opened to add figures (docs/files.md, "The output folder's
     manifest"): locked (flock of the folder, as rrr-sim holds it while it writes), its manifest
     read; declare() lists a file in the manifest before it is written, so that a later run or
-    plot.py replaces it, and never a file of the user's."""
+    plot.py replaces it, and never a file of the user's.
 
-    def __init__(self, path):
+    With own=True it is an --out folder outside the result, plot.py's own: accepted when it is
+    empty (its manifest, `command plot`, is written with the first figure) or holds a manifest
+    of command plot (and, check(), nothing that manifest does not list)."""
+
+    def __init__(self, path, own=False):
         self.path = path
         self.fd = os.open(path, os.O_RDONLY | os.O_DIRECTORY)
         try:
@@ -73,6 +81,14 @@ class ResultFolder:
             holder = lock_holder(self.fd)
             fail(f"{path}: another rrr-sim{holder} is writing this folder; wait for it to end")
         manifest = os.path.join(path, MANIFEST)
+        if own and not os.path.lexists(manifest):
+            present = sorted(os.listdir(path))
+            if present:
+                fail(f"{path}: --out holds {present[0]} and no rrr-sim manifest ({MANIFEST}): "
+                     "plot.py writes only into a missing or empty folder or one it wrote, and "
+                     "replaces only its own figures; move it away or choose another --out")
+            self.head, self.entries = [MANIFEST_HEADER, f"command {PLOT_COMMAND}"], set()
+            return
         if not os.path.isfile(manifest) or os.path.islink(manifest):
             fail(f"{path}: not a folder rrr-sim wrote (no {MANIFEST} manifest); give a run, "
                  "tune or pareto folder, or --out elsewhere")
@@ -80,6 +96,13 @@ class ResultFolder:
             lines = f.read().splitlines()
         if len(lines) < 2 or lines[0] != MANIFEST_HEADER or not lines[1].startswith("command "):
             fail(f"{manifest}: not a manifest rrr-sim wrote")
+        command = lines[1][len("command "):]
+        if own and command != PLOT_COMMAND:
+            fail(f"{path}: a {command} folder (its {MANIFEST} manifest), not a folder of plot.py's "
+                 "figures: choose another --out")
+        if not own and command not in RESULT_COMMANDS:
+            fail(f"{path}: a {command} folder (its {MANIFEST} manifest), not a result of rrr-sim "
+                 "run, tune or pareto")
         self.head, self.entries = lines[:2], set(lines[2:])
 
     def check(self):
@@ -110,10 +133,12 @@ class ResultFolder:
         fail(f"{self.path}: the output folder holds {rel}, which rrr-sim did not write (its "
              f"{MANIFEST} manifest does not list it); move it away or give --out elsewhere")
 
-    def clear(self, rel_folder):
-        """Removes the listed files under rel_folder (an earlier plot.py's), never a link."""
+    def clear(self, rel_folder=""):
+        """Removes the listed files under rel_folder (an earlier plot.py's; "": the whole
+        folder's), never a link."""
+        prefix = rel_folder + "/" if rel_folder else ""
         for e in sorted(self.entries, reverse=True):
-            if not e.startswith(rel_folder + "/") or e.endswith("/"):
+            if not e.startswith(prefix) or e.endswith("/") or e.startswith("writer "):
                 continue
             full = os.path.join(self.path, e)
             if os.path.isfile(full) and not os.path.islink(full):
@@ -160,7 +185,7 @@ def lock_holder(fd):
     return ""
 
 
-FOLDER = None  # the ResultFolder the figures go into (None: --out outside the result)
+FOLDER = None  # the ResultFolder the figures go into: the result's, or --out's own
 
 
 def output(out, name):
@@ -688,7 +713,11 @@ def main():
     here = os.path.dirname(os.path.abspath(__file__))
     p.add_argument("--rrr-sim", help="the rrr-sim program (default: ../build/rrr-sim beside "
                    "this script, else rrr-sim on PATH)")
-    p.add_argument("--out", help="where to write the figures (default: RESULT/plots)")
+    p.add_argument("--out", help="where to write the figures (default: RESULT/plots). Outside "
+                   "RESULT: a missing or empty folder, which gets its own .rrr-sim manifest "
+                   "(command plot) listing each figure, or one plot.py wrote before, whose "
+                   "listed figures it replaces; a folder holding anything else is refused "
+                   "(exit 2): plot.py never replaces a file it did not write")
     p.add_argument("--animate", action="store_true",
                    help="also animation.gif (and animation.mp4 where ffmpeg is installed)")
     p.add_argument("--fps", type=int, default=ANIMATION_FPS,
@@ -705,6 +734,11 @@ def main():
     out = a.out or os.path.join(a.result, "plots")
     if not os.path.isdir(a.result):
         sys.exit(f"error: {a.result}: not a folder")
+    kinds = [os.path.exists(os.path.join(a.result, f))
+             for f in ("summary.json", "history.csv", "pareto.csv")]
+    if not any(kinds):  # before anything is written
+        sys.exit(f"error: {a.result}: neither a run folder (summary.json) nor a tune folder "
+                 "(history.csv)")
     if os.path.lexists(out) and not os.path.isdir(out):
         fail(f"{out}: --out is not a folder")
     # Inside the result as written (RESULT/plots, even when plots is a link to elsewhere, which
@@ -728,12 +762,17 @@ def main():
         os.makedirs(out, exist_ok=True)
     except OSError as e:
         fail(f"{out}: cannot create the figures' folder ({e.strerror})")
+    if rel is None:
+        # Outside the result: a folder of plot.py's own, by its manifest (command plot), so
+        # that a user's fig5_paths.png or animation.gif there is never replaced.
+        FOLDER = ResultFolder(out, own=True)
+        FOLDER.check()
+        FOLDER.clear()
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    did = False
-    if os.path.exists(os.path.join(a.result, "summary.json")):
+    if kinds[0]:
         summary, names, data = controllers(a.result)
         config = summary["config"]
         fig5(out, names, data)
@@ -743,16 +782,10 @@ def main():
         workspace(out, a.rrr_sim, a.result, names, data)
         if a.animate:
             animate(out, a.rrr_sim, a.result, config, names, data, a.fps)
-        did = True
-    if os.path.exists(os.path.join(a.result, "history.csv")):
+    if kinds[1]:
         convergence(out, a.result)
-        did = True
-    if os.path.exists(os.path.join(a.result, "pareto.csv")):
+    if kinds[2]:
         pareto_front(out, a.result)
-        did = True
-    if not did:
-        sys.exit(f"error: {a.result}: neither a run folder (summary.json) nor a tune folder "
-                 "(history.csv)")
 
 
 if __name__ == "__main__":

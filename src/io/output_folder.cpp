@@ -104,9 +104,12 @@ bool read_manifest_file(const std::string& path, const std::string& dir, Manifes
     if (n == 1) {
       if (line != kManifestHeader) fail("expected '" + std::string(kManifestHeader) + "'");
     } else if (n == 2) {
-      if (line.rfind("command ", 0) != 0) fail("expected 'command run|tune|pareto'");
+      if (line.rfind("command ", 0) != 0) fail("expected 'command run|tune|pareto|plot|sweep'");
       m.command = line.substr(8);
-      if (m.command != "run" && m.command != "tune" && m.command != "pareto")
+      // plot and sweep: the folders of scripts/plot.py --out and scripts/sweep.sh, refused
+      // by every command of rrr-sim as another command's (docs/files.md).
+      if (m.command != "run" && m.command != "tune" && m.command != "pareto" &&
+          m.command != "plot" && m.command != "sweep")
         fail("unknown command '" + echo(m.command) + "'");
     } else if (line.rfind(kWriterPrefix, 0) == 0) {
       // Anywhere after the command: plot.py keeps these lines among the entries it sorts.

@@ -119,6 +119,66 @@ TEST_CASE("plot.py on a tune's history of the header alone says so, without a tr
   CHECK_FALSE(fs::exists(dir + "/plots/convergence.png"));
 }
 
+namespace {
+/// The names in a folder, sorted (hidden ones too).
+std::vector<std::string> names_in(const std::string& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+}  // namespace
+
+TEST_CASE("plot.py --out outside the result replaces only the figures it wrote", "[scripts]") {
+  if (sh("/usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null") != 0) {
+    rrr::test::missing_peer(
+        "python3-matplotlib not installed: plots not checked (scripts/setup.sh --test)");
+    return;
+  }
+  const std::string where = tmp("out"), run = where + "/run";
+  fs::create_directories(where);
+  REQUIRE(sh(kBin + " run -q -o " + run + " --set trajectory.duration=0.3 > /dev/null") == 0);
+  const std::string plot = kScripts + "/plot.py " + run + " --rrr-sim " + kBin + " --out ";
+  // A user's folder holding files of the figures' names: refused, nothing replaced or added.
+  const std::string mine = where + "/mine";
+  fs::create_directories(mine);
+  std::ofstream(mine + "/fig5_paths.png") << "my figure\n";
+  std::ofstream(mine + "/animation.gif") << "my animation\n";
+  CHECK(sh(plot + mine + " --animate > /dev/null 2>" + where + "/mine.err") == 2);
+  const std::string said = rrr::test::slurp(where + "/mine.err");
+  INFO(said);
+  CHECK(said.find("animation.gif") != std::string::npos);  // the first entry, sorted
+  CHECK(said.find("Traceback") == std::string::npos);
+  CHECK(std::count(said.begin(), said.end(), '\n') == 1);
+  CHECK(rrr::test::slurp(mine + "/fig5_paths.png") == "my figure\n");
+  CHECK(rrr::test::slurp(mine + "/animation.gif") == "my animation\n");
+  CHECK(names_in(mine) == std::vector<std::string>{"animation.gif", "fig5_paths.png"});
+  // A missing folder: plot.py's own (a manifest of command plot); a second plot.py replaces
+  // its figures there.
+  const std::string own = where + "/own";
+  REQUIRE(sh(plot + own + " > /dev/null") == 0);
+  CHECK(rrr::test::slurp(own + "/.rrr-sim").rfind("rrr-sim manifest 1\ncommand plot\n", 0) == 0);
+  CHECK(png_size(own + "/fig5_paths.png").first > 0);
+  REQUIRE(sh(plot + own + " > /dev/null") == 0);
+  CHECK(png_size(own + "/fig5_paths.png").first > 0);
+  // ... but not once the user put a file of theirs there.
+  std::ofstream(own + "/notes.txt") << "notes\n";
+  const auto before = rrr::test::slurp(own + "/fig5_paths.png");
+  CHECK(sh(plot + own + " > /dev/null 2>/dev/null") == 2);
+  CHECK(rrr::test::slurp(own + "/notes.txt") == "notes\n");
+  CHECK(rrr::test::slurp(own + "/fig5_paths.png") == before);
+  fs::remove(own + "/notes.txt");
+  // rrr-sim refuses plot.py's folder as another command's, and plot.py a result as --out.
+  CHECK(sh(kBin + " run -q -o " + own + " --set trajectory.duration=0.3 2>" + where +
+           "/run.err") == 2);
+  CHECK(rrr::test::slurp(where + "/run.err").find("a plot folder") != std::string::npos);
+  const std::string other = where + "/other";
+  REQUIRE(sh(kBin + " run -q -o " + other + " --set trajectory.duration=0.3 > /dev/null") == 0);
+  const auto other_names = names_in(other);
+  CHECK(sh(plot + other + " > /dev/null 2>/dev/null") == 2);
+  CHECK(names_in(other) == other_names);
+}
+
 TEST_CASE("plot.py without matplotlib and numpy says in one line what to install, exit 2",
           "[scripts]") {
   // python3 -S: the interpreter without its site packages (Debian's dist-packages), so the
