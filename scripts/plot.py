@@ -31,7 +31,8 @@ def need(*modules):
         for m in modules:
             __import__(m)
     except ImportError as e:
-        packages = {"PIL": "python3-pil"}.get(e.name, "python3-matplotlib python3-numpy")
+        packages = {"PIL": "python3-pil", "yaml": "python3-yaml"}.get(
+            e.name, "python3-matplotlib python3-numpy")
         sys.stderr.write(f"error: plot.py needs the Python module {e.name or modules[0]}: install "
                          f"{packages} (sudo apt-get install {packages}; scripts/setup.sh "
                          "does)\n")
@@ -622,12 +623,26 @@ def read_history(path):
 
 
 def tuning_objective(result):
-    """tuning.objective of a tune folder (tuned.yaml; max_e_xy when it cannot be read)."""
+    """tuning.objective of a tune folder: tuned.yaml's, else the config the checkpoint holds
+    (docs/files.md: a line of its format, one of the config's length, then the config); the
+    default max_e_xy when neither can be read. PyYAML is there: main() needs it first."""
+    import yaml  # python3-yaml
+
+    def objective(config):
+        tuning = config.get("tuning") if isinstance(config, dict) else None
+        return tuning.get("objective", "max_e_xy") if isinstance(tuning, dict) else "max_e_xy"
+
     try:
-        import yaml  # python3-yaml
         with open(os.path.join(result, "tuned.yaml")) as f:
-            return yaml.safe_load(f).get("tuning", {}).get("objective", "max_e_xy")
-    except Exception:  # no tuned.yaml (no point found) or no python3-yaml
+            return objective(yaml.safe_load(f))
+    except (OSError, yaml.YAMLError):  # no tuned.yaml (no point found yet)
+        pass
+    try:
+        with open(os.path.join(result, "checkpoint.txt"), "rb") as f:
+            f.readline()
+            length = int(f.readline())
+            return objective(yaml.safe_load(f.read(length)))
+    except (OSError, ValueError, yaml.YAMLError):
         return "max_e_xy"
 
 
@@ -739,6 +754,8 @@ def main():
     if not any(kinds):  # before anything is written
         sys.exit(f"error: {a.result}: neither a run folder (summary.json) nor a tune folder "
                  "(history.csv)")
+    if kinds[1]:
+        need("yaml")  # the tune's objective, the convergence plot's axis
     if os.path.lexists(out) and not os.path.isdir(out):
         fail(f"{out}: --out is not a folder")
     # Inside the result as written (RESULT/plots, even when plots is a link to elsewhere, which

@@ -5,7 +5,10 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <cstdio>
 #include <fstream>
+#include <map>
+#include <sstream>
 
 #include "support.hpp"
 #include "support/files.hpp"
@@ -194,6 +197,96 @@ TEST_CASE("plot.py without matplotlib and numpy says in one line what to install
   CHECK(lines[0].rfind("error: plot.py needs the Python module ", 0) == 0);
   CHECK(lines[0].find("install python3-matplotlib python3-numpy") != std::string::npos);
   CHECK_FALSE(fs::exists(dir + "/plots"));  // nothing written
+}
+
+namespace {
+/// The words of setup.sh's base package list: its first `packages=(...)`, comments left out
+/// (what the plain set-up installs, before --test or --bench add theirs).
+std::vector<std::string> setup_base_packages() {
+  const std::string text = rrr::test::slurp(kScripts + "/setup.sh");
+  const size_t from = text.find("\npackages=(");
+  const size_t to = text.find(')', from);
+  std::vector<std::string> words;
+  if (from == std::string::npos || to == std::string::npos) return words;
+  std::istringstream list(text.substr(from + 11, to - from - 11));
+  for (std::string line; std::getline(list, line);) {
+    std::istringstream w(line.substr(0, line.find('#')));
+    for (std::string word; w >> word;) words.push_back(word);
+  }
+  return words;
+}
+
+/// Every line a command prints on stdout.
+std::vector<std::string> lines_of(const std::string& command) {
+  std::vector<std::string> lines;
+  if (FILE* p = ::popen(command.c_str(), "r")) {
+    char buf[512];
+    while (std::fgets(buf, sizeof buf, p)) {
+      std::string l(buf);
+      if (!l.empty() && l.back() == '\n') l.pop_back();
+      lines.push_back(l);
+    }
+    ::pclose(p);
+  }
+  return lines;
+}
+}  // namespace
+
+TEST_CASE("every module plot.py imports is installed by the plain set-up and recommended by the "
+          ".deb",
+          "[scripts]") {
+  // Python modules outside the standard library -> the Debian package that provides them.
+  const std::map<std::string, std::string> provider = {{"matplotlib", "python3-matplotlib"},
+                                                       {"numpy", "python3-numpy"},
+                                                       {"PIL", "python3-pil"},
+                                                       {"yaml", "python3-yaml"}};
+  const auto modules = lines_of("/usr/bin/python3 " + std::string(RRR_SOURCE_DIR) +
+                                "/tests/scripts/plot_imports.py " + kScripts + "/plot.py");
+  REQUIRE(modules.size() >= 3);  // numpy, matplotlib, PIL at least: the scan works
+  const auto base = setup_base_packages();
+  REQUIRE(std::find(base.begin(), base.end(), "cmake") != base.end());
+  const std::string install = rrr::test::slurp(std::string(RRR_SOURCE_DIR) + "/cmake/install.cmake");
+  const size_t at = install.find("CPACK_DEBIAN_PACKAGE_RECOMMENDS");
+  REQUIRE(at != std::string::npos);
+  const std::string recommends = install.substr(at, install.find('\n', at) - at);
+  for (const auto& m : modules) {
+    INFO("plot.py imports " << m);
+    REQUIRE(provider.count(m));  // a new module: add it here, to setup.sh and to the .deb
+    const std::string& package = provider.at(m);
+    INFO("provided by " << package);
+    CHECK(std::find(base.begin(), base.end(), package) != base.end());
+    CHECK(recommends.find(package) != std::string::npos);
+  }
+}
+
+TEST_CASE("plot.py on a tune folder without python3-yaml says what to install, exit 2",
+          "[scripts]") {
+  if (sh("/usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null") != 0) {
+    rrr::test::missing_peer(
+        "python3-matplotlib not installed: plots not checked (scripts/setup.sh --test)");
+    return;
+  }
+  // A module yaml first on the path that fails to import as a missing one does: the
+  // convergence plot's axis would be the wrong objective's without PyYAML, so it is needed.
+  const std::string dir = tmp("no-yaml"), fake = dir + "-python";
+  fs::create_directories(fake + "/yaml");
+  std::ofstream(fake + "/yaml/__init__.py")
+      << "raise ImportError('No module named yaml', name='yaml')\n";
+  REQUIRE(sh(kBin + " tune -q -o " + dir +
+             " --set trajectory.duration=0.3 --set tuning.objective=rms_e_xy --population 4"
+             " --generations 1 > /dev/null 2>&1") == 0);
+  CHECK(sh("PYTHONPATH=" + fake + " " + kScripts + "/plot.py " + dir + " --rrr-sim " + kBin +
+           " 2>" + dir + ".err") == 2);
+  const std::string said = rrr::test::slurp(dir + ".err");
+  INFO(said);
+  CHECK(said.find("install python3-yaml") != std::string::npos);
+  CHECK(std::count(said.begin(), said.end(), '\n') == 1);
+  CHECK_FALSE(fs::exists(dir + "/plots"));
+  // With PyYAML the axis is the tune's objective, also once tuned.yaml is gone (a tune
+  // stopped before its first point): the checkpoint's config says it.
+  fs::remove(dir + "/tuned.yaml");
+  REQUIRE(sh(kScripts + "/plot.py " + dir + " --rrr-sim " + kBin + " > /dev/null") == 0);
+  CHECK(rrr::test::slurp(dir + "/plots/convergence.svg").find("rms_e_xy") != std::string::npos);
 }
 
 TEST_CASE("plot.py without --rrr-sim and without a build beside it uses rrr-sim on PATH",
