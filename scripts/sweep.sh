@@ -11,6 +11,14 @@
 # its folder holds the usual run files. Exit status: 0 if every case ran to completion, 1 if
 # some stopped early (their rows are in the table with their status), 2 on bad usage or when a
 # case was refused (a bad config or value: its folder holds nothing).
+#
+# DIR is the sweep's own, by a manifest as rrr-sim's folders are (docs/files.md): DIR/.rrr-sim
+# of `command sweep` lists every file and case folder the sweep wrote there. DIR must be
+# missing, empty, or such a folder holding nothing its manifest does not list; anything else is
+# refused (exit 2, naming it) with nothing written. A sweep then removes the files an earlier
+# one listed (cases.txt, sweep.csv, the logs and statuses) and keeps its case folders (run
+# folders, each replaced by its own manifest when a case runs again). The folder is locked
+# (flock) while the sweep runs.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 rrr_sim=${RRR_SIM:-$here/../build/rrr-sim}
@@ -27,16 +35,85 @@ kps=$1 kds=$2
 shift 2
 [[ "${1:-}" == "--" ]] && shift
 extra=("$@")
-mkdir -p "$dir"
+refuse() { echo "sweep: $*" >&2; exit 2; }
+[[ $jobs =~ ^[1-9][0-9]*$ ]] || refuse "-j $jobs: not a positive number of jobs"
+[[ $index =~ ^[0-9]+$ ]] || refuse "-n $index: not a controller index (0, 1, ...)"
+
+# Each (kp, kd) once: a value given twice would run two cases into one folder at once. Each
+# value is part of a folder's name: a number's characters only.
+set -f  # the values are words, not file patterns
+pairs=()
+for kp in $kps; do
+  for kd in $kds; do pairs+=("$kp $kd"); done
+done
+for v in $kps $kds; do
+  [[ $v =~ ^[A-Za-z0-9.+-]+$ ]] || refuse "'$v' is not a value (digits, letters, '.', '+', '-')"
+done
+set +f
+((${#pairs[@]})) || refuse "no cases: give the values of kp and of kd"
+mapfile -t pairs < <(printf '%s\n' "${pairs[@]}" | awk '!seen[$0]++')
+
+# The folder: missing, empty, or a sweep's own with nothing its manifest does not list.
+manifest="$dir/.rrr-sim"
+if [[ -e $dir || -L $dir ]]; then
+  [[ -d $dir ]] || refuse "$dir: -o is not a folder"
+else
+  mkdir -p "$dir"
+fi
+exec {lock}<"$dir"
+flock -n "$lock" || refuse "$dir: another process is writing this folder; wait for it to end" \
+  "or choose another -o"
+mapfile -t present < <(find "$dir" -mindepth 1 -maxdepth 1 -printf '%f\n' | LC_ALL=C sort)
+listed=()
+if ((${#present[@]})); then
+  if [[ ! -f $manifest || -L $manifest ]]; then
+    refuse "$dir holds ${present[0]} and no sweep manifest (.rrr-sim): sweep.sh writes only" \
+      "into a missing or empty folder or one it wrote; move it away or choose another -o"
+  fi
+  mapfile -t listed < "$manifest"
+  [[ ${listed[0]:-} == "rrr-sim manifest 1" && ${listed[1]:-} == "command "* ]] ||
+    refuse "$manifest: not a manifest rrr-sim or sweep.sh wrote; choose another -o"
+  [[ ${listed[1]} == "command sweep" ]] ||
+    refuse "$dir: a ${listed[1]#command } folder (its .rrr-sim manifest), not a sweep folder;" \
+      "choose another -o"
+  listed=("${listed[@]:2}")
+  declare -A is_listed=()
+  for e in "${listed[@]}"; do is_listed[$e]=1; done
+  for name in "${present[@]}"; do
+    [[ $name == .rrr-sim ]] && continue
+    path="$dir/$name"
+    if [[ -L $path ]]; then
+      entry=""
+    elif [[ -d $path ]]; then
+      entry="$name/"
+    else
+      entry="$name"
+    fi
+    [[ -n $entry && -n ${is_listed[$entry]:-} ]] ||
+      refuse "$dir holds $name, which sweep.sh did not write (its .rrr-sim manifest does not" \
+        "list it); move it away or choose another -o"
+  done
+fi
+
+# Accepted. The manifest first (every entry listed before it is created): the earlier sweep's
+# case folders and this sweep's files and folders; then the earlier sweep's files go.
+entries=(cases.txt sweep.csv sweep.csv.tmp)
+for e in "${listed[@]}"; do [[ $e == */ ]] && entries+=("$e"); done
+for pair in "${pairs[@]}"; do
+  read -r kp kd <<<"$pair"
+  entries+=("kp_${kp}_kd_${kd}/" "kp_${kp}_kd_${kd}.log" "kp_${kp}_kd_${kd}.status")
+done
+{
+  printf '%s\n' "rrr-sim manifest 1" "command sweep"
+  printf '%s\n' "${entries[@]}" | LC_ALL=C sort -u
+} > "$manifest.tmp-$$"
+mv -f "$manifest.tmp-$$" "$manifest"
+for e in "${listed[@]}"; do
+  [[ $e == */ || -L "$dir/$e" || ! -f "$dir/$e" ]] || rm -f -- "${dir:?}/$e"
+done
 
 cases="$dir/cases.txt"
-: > "$cases"
-# Each (kp, kd) once: a value given twice would run two cases into one folder at once.
-set -f  # the values are words, not file patterns
-for kp in $kps; do
-  for kd in $kds; do echo "$kp $kd"; done
-done | awk '!seen[$0]++' > "$cases"
-set +f
+printf '%s\n' "${pairs[@]}" > "$cases"
 
 export rrr_sim dir index
 # One case: its exit status is rrr-sim's (1 = stopped early, 2 = bad config), also kept in

@@ -367,3 +367,53 @@ TEST_CASE("sweep.sh runs a 2 x 2 grid in parallel and gathers one table", "[scri
            early + ".err") == 1);
   CHECK(rrr::test::slurp(early + ".err").find("1 stopped early") != std::string::npos);
 }
+
+TEST_CASE("sweep.sh writes only into its own folder and replaces only its own files",
+          "[scripts]") {
+  const std::string where = tmp("sweep-own");
+  fs::create_directories(where);
+  const std::string sweep = "RRR_SIM=" + kBin + " " + kScripts + "/sweep.sh";
+  // A user's folder holding a file of the sweep's names: refused, exit 2, naming it; nothing
+  // truncated, replaced or added.
+  const std::string mine = where + "/mine";
+  fs::create_directories(mine);
+  std::ofstream(mine + "/cases.txt") << "my cases\n";
+  std::ofstream(mine + "/sweep.csv") << "my table\n";
+  CHECK(sh(sweep + " -o " + mine + " '8' '1' -- --set trajectory.duration=0.3 2>" + where +
+           "/mine.err") == 2);
+  const std::string said = rrr::test::slurp(where + "/mine.err");
+  INFO(said);
+  CHECK(said.find("holds cases.txt") != std::string::npos);
+  CHECK(rrr::test::slurp(mine + "/cases.txt") == "my cases\n");
+  CHECK(rrr::test::slurp(mine + "/sweep.csv") == "my table\n");
+  CHECK(names_in(mine) == std::vector<std::string>{"cases.txt", "sweep.csv"});
+  // A missing folder becomes the sweep's own (a manifest of command sweep) ...
+  const std::string own = where + "/own";
+  REQUIRE(sh(sweep + " -o " + own + " '8' '1' -- --set trajectory.duration=0.3 2>/dev/null") ==
+          0);
+  CHECK(rrr::test::slurp(own + "/.rrr-sim").rfind("rrr-sim manifest 1\ncommand sweep\n", 0) == 0);
+  REQUIRE(fs::exists(own + "/sweep.csv"));
+  // ... where a sweep of a broken config refuses every case (exit 2, counted) and leaves no
+  // earlier sweep's table behind as if it were its own.
+  const std::string broken = where + "/broken.yaml";
+  std::ofstream(broken) << "controllers: [\n";
+  CHECK(sh(sweep + " -c " + broken + " -o " + own + " '8 9' '1' 2>" + where + "/broken.err") ==
+        2);
+  const std::string refused = rrr::test::slurp(where + "/broken.err");
+  INFO(refused);
+  CHECK(refused.find("sweep: 2 cases: 0 completed, 0 stopped early, 2 refused; no table") !=
+        std::string::npos);
+  CHECK_FALSE(fs::exists(own + "/sweep.csv"));
+  CHECK(rrr::test::slurp(own + "/cases.txt") == "8 1\n9 1\n");
+  // A file of the user's put into the sweep's folder: the next sweep refuses, keeps it.
+  std::ofstream(own + "/notes.txt") << "notes\n";
+  CHECK(sh(sweep + " -o " + own + " '8' '1' -- --set trajectory.duration=0.3 2>" + where +
+           "/notes.err") == 2);
+  CHECK(rrr::test::slurp(where + "/notes.err").find("holds notes.txt") != std::string::npos);
+  CHECK(rrr::test::slurp(own + "/notes.txt") == "notes\n");
+  CHECK(rrr::test::slurp(own + "/cases.txt") == "8 1\n9 1\n");
+  // rrr-sim refuses the sweep's folder as another command's.
+  fs::remove(own + "/notes.txt");
+  CHECK(sh(kBin + " run -q -o " + own + " 2>" + where + "/run.err") == 2);
+  CHECK(rrr::test::slurp(where + "/run.err").find("a sweep folder") != std::string::npos);
+}
