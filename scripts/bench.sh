@@ -8,12 +8,15 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repeats=${1:-5}
-RRR_CMAKE_ARGS=-DRRR_BUILD_BENCH=ON ./scripts/setup.sh >/dev/null  # set-up builds no benchmarks
-cmake --build build --target rrr-bench >/dev/null
-if [[ ! -x /usr/bin/time ]]; then  # GNU time, for peak memory; as setup.sh: sudo when not root
-  sudo_cmd=(); [[ $(id -u) -ne 0 ]] && sudo_cmd=(sudo)
-  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q time >/dev/null
-fi
+# The plain set-up builds no benchmarks: setup.sh --bench installs what is missing of Google
+# Benchmark (libbenchmark-dev) and GNU time (time), waiting for apt's lock as it always does,
+# and builds rrr-sim and rrr-bench in build/.
+echo "bench: needs Google Benchmark (libbenchmark-dev) and GNU time (time); scripts/setup.sh" \
+     "--bench installs what is missing and builds rrr-sim and rrr-bench in build/" >&2
+./scripts/setup.sh --bench >/dev/null
+for need in build/rrr-bench /usr/bin/time; do
+  [[ -x $need ]] || { echo "bench: $need is missing after scripts/setup.sh --bench" >&2; exit 1; }
+done
 bin=build/rrr-sim
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

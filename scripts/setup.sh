@@ -7,6 +7,8 @@
 #   scripts/setup.sh --test     also the test suite, the benchmarks and the peers the tests drive
 #                               (Octave toolkit, fuzzylite, clang, chromium and playwright-core
 #                               for the report's browser tests, ...); builds everything
+#   scripts/setup.sh --bench    also Google Benchmark and GNU time (scripts/bench.sh's); builds
+#                               rrr-sim and the kernel benchmarks rrr-bench
 #   --build-dir DIR             build in DIR instead of build/
 #   --no-build                  install the packages only
 # When another package manager holds apt's or dpkg's lock (a fresh cloud machine's boot-time
@@ -18,7 +20,7 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake pkg-config libeigen3-dev libsundials-dev libnlopt-dev
           libnlopt-cxx-dev libyaml-cpp-dev libcli11-dev help2man
           python3-matplotlib python3-numpy python3-pil python3-yaml)  # the last four: plot.py
-tests=OFF target=(--target rrr-sim) build_dir=build build=1
+tests=OFF bench=OFF target=(--target rrr-sim) build_dir=build build=1
 while (($#)); do
   case $1 in
     --test)
@@ -29,13 +31,22 @@ while (($#)); do
       # (NodeSource's nodejs carries npm and conflicts with Debian's npm package).
       command -v node >/dev/null || packages+=(nodejs)
       command -v npm >/dev/null || packages+=(npm)
-      tests=ON target=() ;;
+      tests=ON ;;
+    --bench) bench=ON ;;
     --build-dir) build_dir=${2:?--build-dir needs a folder}; shift ;;
     --no-build) build=0 ;;
-    *) echo "setup: unknown argument '$1' (--test, --build-dir DIR, --no-build)" >&2; exit 2 ;;
+    *) echo "setup: unknown argument '$1' (--test, --bench, --build-dir DIR, --no-build)" >&2
+       exit 2 ;;
   esac
   shift
 done
+if [[ $tests == ON ]]; then
+  bench=ON target=()  # everything
+elif [[ $bench == ON ]]; then
+  packages+=(libbenchmark-dev)
+  target=(--target rrr-sim rrr-bench)
+fi
+[[ $bench == ON ]] && packages+=(time)  # GNU time: bench.sh's peak memory
 
 # One dpkg-query for all: the packages not fully installed (unknown ones are not listed).
 installed=$(dpkg-query -W -f='${db:Status-Abbrev} ${Package}\n' "${packages[@]}" 2>/dev/null |
@@ -110,7 +121,16 @@ if [[ "$tests" == ON ]]; then
 fi
 
 read -ra cmake_args <<< "${RRR_CMAKE_ARGS:-}"  # space-separated extra CMake arguments
-echo "setup: building ${target[1]:-everything} in $build_dir/" >&2
+what="everything"
+((${#target[@]})) && what="${target[*]:1}"
+echo "setup: building $what in $build_dir/" >&2
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DRRR_BUILD_TESTS="$tests" \
-  -DRRR_BUILD_BENCH="$tests" "${cmake_args[@]}" >/dev/null
+  -DRRR_BUILD_BENCH="$bench" "${cmake_args[@]}" >/dev/null
+# rrr-bench is built only when CMake finds Google Benchmark: say so rather than let the build
+# fail on a missing target.
+if [[ $bench == ON ]] && grep -q '^benchmark_DIR:PATH=.*NOTFOUND' "$build_dir/CMakeCache.txt"; then
+  echo "setup: CMake did not find Google Benchmark (Debian's libbenchmark-dev), so rrr-bench" \
+       "cannot be built; install it (sudo apt-get install libbenchmark-dev) and run again" >&2
+  exit 1
+fi
 cmake --build "$build_dir" -j "$(nproc)" "${target[@]}"
