@@ -4,9 +4,10 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -172,8 +173,8 @@ TEST_CASE("plot.py --out outside the result replaces only the figures it wrote",
   CHECK(rrr::test::slurp(own + "/fig5_paths.png") == before);
   fs::remove(own + "/notes.txt");
   // rrr-sim refuses plot.py's folder as another command's, and plot.py a result as --out.
-  CHECK(sh(kBin + " run -q -o " + own + " --set trajectory.duration=0.3 2>" + where +
-           "/run.err") == 2);
+  CHECK(sh(kBin + " run -q -o " + own + " --set trajectory.duration=0.3 2>" + where + "/run.err") ==
+        2);
   CHECK(rrr::test::slurp(where + "/run.err").find("a plot folder") != std::string::npos);
   const std::string other = where + "/other";
   REQUIRE(sh(kBin + " run -q -o " + other + " --set trajectory.duration=0.3 > /dev/null") == 0);
@@ -232,9 +233,10 @@ std::vector<std::string> lines_of(const std::string& command) {
 }
 }  // namespace
 
-TEST_CASE("every module plot.py imports is installed by the plain set-up and recommended by the "
-          ".deb",
-          "[scripts]") {
+TEST_CASE(
+    "every module plot.py imports is installed by the plain set-up and recommended by the "
+    ".deb",
+    "[scripts]") {
   // Python modules outside the standard library -> the Debian package that provides them.
   const std::map<std::string, std::string> provider = {{"matplotlib", "python3-matplotlib"},
                                                        {"numpy", "python3-numpy"},
@@ -245,7 +247,8 @@ TEST_CASE("every module plot.py imports is installed by the plain set-up and rec
   REQUIRE(modules.size() >= 3);  // numpy, matplotlib, PIL at least: the scan works
   const auto base = setup_base_packages();
   REQUIRE(std::find(base.begin(), base.end(), "cmake") != base.end());
-  const std::string install = rrr::test::slurp(std::string(RRR_SOURCE_DIR) + "/cmake/install.cmake");
+  const std::string install =
+      rrr::test::slurp(std::string(RRR_SOURCE_DIR) + "/cmake/install.cmake");
   const size_t at = install.find("CPACK_DEBIAN_PACKAGE_RECOMMENDS");
   REQUIRE(at != std::string::npos);
   const std::string recommends = install.substr(at, install.find('\n', at) - at);
@@ -368,8 +371,7 @@ TEST_CASE("sweep.sh runs a 2 x 2 grid in parallel and gathers one table", "[scri
   CHECK(rrr::test::slurp(early + ".err").find("1 stopped early") != std::string::npos);
 }
 
-TEST_CASE("sweep.sh writes only into its own folder and replaces only its own files",
-          "[scripts]") {
+TEST_CASE("sweep.sh writes only into its own folder and replaces only its own files", "[scripts]") {
   const std::string where = tmp("sweep-own");
   fs::create_directories(where);
   const std::string sweep = "RRR_SIM=" + kBin + " " + kScripts + "/sweep.sh";
@@ -389,16 +391,14 @@ TEST_CASE("sweep.sh writes only into its own folder and replaces only its own fi
   CHECK(names_in(mine) == std::vector<std::string>{"cases.txt", "sweep.csv"});
   // A missing folder becomes the sweep's own (a manifest of command sweep) ...
   const std::string own = where + "/own";
-  REQUIRE(sh(sweep + " -o " + own + " '8' '1' -- --set trajectory.duration=0.3 2>/dev/null") ==
-          0);
+  REQUIRE(sh(sweep + " -o " + own + " '8' '1' -- --set trajectory.duration=0.3 2>/dev/null") == 0);
   CHECK(rrr::test::slurp(own + "/.rrr-sim").rfind("rrr-sim manifest 1\ncommand sweep\n", 0) == 0);
   REQUIRE(fs::exists(own + "/sweep.csv"));
   // ... where a sweep of a broken config refuses every case (exit 2, counted) and leaves no
   // earlier sweep's table behind as if it were its own.
   const std::string broken = where + "/broken.yaml";
   std::ofstream(broken) << "controllers: [\n";
-  CHECK(sh(sweep + " -c " + broken + " -o " + own + " '8 9' '1' 2>" + where + "/broken.err") ==
-        2);
+  CHECK(sh(sweep + " -c " + broken + " -o " + own + " '8 9' '1' 2>" + where + "/broken.err") == 2);
   const std::string refused = rrr::test::slurp(where + "/broken.err");
   INFO(refused);
   CHECK(refused.find("sweep: 2 cases: 0 completed, 0 stopped early, 2 refused; no table") !=
@@ -416,4 +416,142 @@ TEST_CASE("sweep.sh writes only into its own folder and replaces only its own fi
   fs::remove(own + "/notes.txt");
   CHECK(sh(kBin + " run -q -o " + own + " 2>" + where + "/run.err") == 2);
   CHECK(rrr::test::slurp(where + "/run.err").find("a sweep folder") != std::string::npos);
+}
+
+namespace {
+/// A scratch source tree holding copies of the named scripts (each runs from its own tree:
+/// `cd "$(dirname "$0")/.."`) and fake/: stand-ins for the tools the set-up scripts call, each
+/// noting its arguments in calls.txt. dpkg-query reports every package asked for as installed
+/// (so nothing is installed: apt-get and sudo, if reached, fail loudly), cmake writes a
+/// CMakeCache.txt into the -B folder that finds Google Benchmark unless RRR_FAKE_NO_BENCHMARK
+/// is set, and ctest, shellcheck and npm do nothing.
+std::string scratch_tree(const std::string& name, const std::vector<std::string>& scripts) {
+  const std::string tree = tmp(name);
+  fs::create_directories(tree + "/scripts");
+  fs::create_directories(tree + "/fake");
+  for (const auto& s : scripts) fs::copy_file(kScripts + "/" + s, tree + "/scripts/" + s);
+  const std::string calls = tree + "/calls.txt";
+  auto tool = [&](const std::string& tool_name, const std::string& body) {
+    const std::string path = tree + "/fake/" + tool_name;
+    std::ofstream(path) << "#!/bin/sh\nprintf '%s\\n' \"" << tool_name << " $*\" >> " << calls
+                        << "\n"
+                        << body;
+    fs::permissions(path, fs::perms::owner_all, fs::perm_options::add);
+  };
+  tool("dpkg-query", "for a in \"$@\"; do case $a in -*) ;; *) echo \"ii $a\" ;; esac; done\n");
+  tool("apt-get", "exit 99\n");
+  tool("sudo", "exit 99\n");
+  tool("cmake",
+       "while [ $# -gt 0 ]; do\n"
+       "  if [ \"$1\" = -B ]; then mkdir -p \"$2\"; if [ -n \"$RRR_FAKE_NO_BENCHMARK\" ]; then\n"
+       "    echo benchmark_DIR:PATH=benchmark_DIR-NOTFOUND; else echo benchmark_DIR:PATH=/usr;\n"
+       "    fi > \"$2/CMakeCache.txt\"; fi\n"
+       "  shift\n"
+       "done\n");
+  for (const char* t : {"ctest", "shellcheck", "npm"}) tool(t, "");
+  return tree;
+}
+
+/// The calls the fake tools noted, one a line.
+std::vector<std::string> calls_in(const std::string& tree) {
+  std::ifstream in(tree + "/calls.txt");
+  std::vector<std::string> calls;
+  for (std::string l; std::getline(in, l);) calls.push_back(l);
+  return calls;
+}
+
+/// Every folder a call names after one of the flags (-B, --build, --test-dir, --build-dir).
+std::vector<std::string> build_dirs(const std::vector<std::string>& calls) {
+  std::vector<std::string> dirs;
+  for (const auto& c : calls) {
+    std::istringstream words(c);
+    std::vector<std::string> w{std::istream_iterator<std::string>(words), {}};
+    for (size_t i = 0; i + 1 < w.size(); ++i)
+      if (w[i] == "-B" || w[i] == "--build" || w[i] == "--test-dir" || w[i] == "--build-dir")
+        dirs.push_back(w[i + 1]);
+  }
+  return dirs;
+}
+
+bool has_call(const std::vector<std::string>& calls, const std::string& start,
+              const std::string& part) {
+  return std::any_of(calls.begin(), calls.end(), [&](const std::string& c) {
+    return c.rfind(start, 0) == 0 && c.find(part) != std::string::npos;
+  });
+}
+}  // namespace
+
+TEST_CASE("plain setup.sh configures and builds rrr-sim alone: no tests, no benchmarks",
+          "[scripts]") {
+  const std::string tree = scratch_tree("setup-plain", {"setup.sh"});
+  REQUIRE(sh("PATH=" + tree + "/fake:$PATH bash " + tree +
+             "/scripts/setup.sh --build-dir /tmp/x 2>/dev/null") == 0);
+  const auto calls = calls_in(tree);
+  INFO(rrr::test::slurp(tree + "/calls.txt"));
+  CHECK(has_call(calls, "cmake -S . -B /tmp/x ", "-DRRR_BUILD_TESTS=OFF"));
+  CHECK(has_call(calls, "cmake -S . -B /tmp/x ", "-DRRR_BUILD_BENCH=OFF"));
+  const auto build = std::find_if(calls.begin(), calls.end(), [](const std::string& c) {
+    return c.rfind("cmake --build /tmp/x ", 0) == 0;
+  });
+  REQUIRE(build != calls.end());
+  CHECK(build->size() >= 16);
+  CHECK(build->substr(build->size() - 16) == "--target rrr-sim");  // that target alone
+  CHECK_FALSE(has_call(calls, "dpkg-query", "libbenchmark-dev"));
+  CHECK_FALSE(has_call(calls, "dpkg-query", " catch2"));
+  // Without --build-dir: build/.
+  fs::remove(tree + "/calls.txt");
+  REQUIRE(sh("PATH=" + tree + "/fake:$PATH bash " + tree + "/scripts/setup.sh 2>/dev/null") == 0);
+  CHECK(build_dirs(calls_in(tree)) == std::vector<std::string>{"build", "build"});
+}
+
+TEST_CASE("test.sh and setup.sh --test leave the user's build/ alone", "[scripts]") {
+  // test.sh run for real with the tools faked: every folder it configures, builds or tests
+  // is its own (build-test/, build-asan/, build-tsan/), never build/.
+  for (const std::string mode : {"", "--fast", "--tsan"}) {
+    INFO("test.sh " << mode);
+    const std::string tree = scratch_tree("test-sh", {"test.sh", "setup.sh"});
+    fs::create_directories(tree + "/.ci");
+    std::ofstream(tree + "/.ci/run") << "#!/bin/sh\n";
+    REQUIRE(sh("PATH=" + tree + "/fake:$PATH bash " + tree + "/scripts/test.sh " + mode +
+               " 2>/dev/null") == 0);
+    const auto calls = calls_in(tree);
+    INFO(rrr::test::slurp(tree + "/calls.txt"));
+    const auto dirs = build_dirs(calls);
+    CHECK(std::count(dirs.begin(), dirs.end(), "build-test") >= 3);  // -B, --build, --test-dir
+    for (const auto& d : dirs) {
+      CHECK(d != "build");
+      CHECK(d.rfind("build-", 0) == 0);
+    }
+    CHECK(has_call(calls, "cmake -S . -B build-test", "-DRRR_BUILD_TESTS=ON"));
+    CHECK(has_call(calls, "cmake -S . -B build-test", "-DRRR_WERROR=ON"));
+    CHECK_FALSE(fs::exists(tree + "/build"));
+  }
+}
+
+TEST_CASE("bench.sh installs through setup.sh --bench and says what it needs", "[scripts]") {
+  // No apt-get of its own (setup.sh's waits for apt's lock and says what it installs).
+  const std::string bench = rrr::test::slurp(kScripts + "/bench.sh");
+  CHECK(bench.find("apt-get") == std::string::npos);
+  const std::string tree = scratch_tree("bench", {"bench.sh", "setup.sh"});
+  // Google Benchmark not found by CMake: setup.sh says which package, bench.sh stops there.
+  CHECK(sh("RRR_FAKE_NO_BENCHMARK=1 PATH=" + tree + "/fake:$PATH bash " + tree +
+           "/scripts/bench.sh 1 2>" + tree + "/err.txt") == 1);
+  const std::string said = rrr::test::slurp(tree + "/err.txt");
+  INFO(said);
+  INFO(rrr::test::slurp(tree + "/calls.txt"));
+  CHECK(said.find("bench: needs Google Benchmark (libbenchmark-dev)") != std::string::npos);
+  CHECK(said.find("CMake did not find Google Benchmark (Debian's libbenchmark-dev)") !=
+        std::string::npos);
+  const auto calls = calls_in(tree);
+  CHECK(has_call(calls, "dpkg-query", " libbenchmark-dev"));
+  CHECK(has_call(calls, "dpkg-query", " time"));
+  CHECK(has_call(calls, "cmake -S . -B build ", "-DRRR_BUILD_BENCH=ON"));
+  CHECK(has_call(calls, "cmake -S . -B build ", "-DRRR_BUILD_TESTS=OFF"));
+  // Found, but the build made no rrr-bench (the fake builds nothing): named, exit 1.
+  CHECK(sh("PATH=" + tree + "/fake:$PATH bash " + tree + "/scripts/bench.sh 1 2>" + tree +
+           "/err2.txt") == 1);
+  CHECK(rrr::test::slurp(tree + "/err2.txt").find("build/rrr-bench is missing") !=
+        std::string::npos);
+  CHECK(has_call(calls_in(tree), "cmake --build build ", "--target rrr-sim rrr-bench"));
+  CHECK_FALSE(fs::exists(tree + "/bench/results.csv"));
 }
