@@ -64,7 +64,7 @@ exec {lock}<"$dir"
 flock -n "$lock" || refuse "$dir: another process is writing this folder; wait for it to end" \
   "or choose another -o"
 mapfile -t present < <(find "$dir" -mindepth 1 -maxdepth 1 -printf '%f\n' | LC_ALL=C sort)
-listed=()
+listed=() own_tmp=()
 if ((${#present[@]})); then
   if [[ ! -f $manifest || -L $manifest ]]; then
     refuse "$dir holds ${present[0]} and no sweep manifest (.rrr-sim): sweep.sh writes only" \
@@ -79,8 +79,15 @@ if ((${#present[@]})); then
   listed=("${listed[@]:2}")
   declare -A is_listed=()
   for e in "${listed[@]}"; do is_listed[$e]=1; done
+  own_tmp=()
   for name in "${present[@]}"; do
     [[ $name == .rrr-sim ]] && continue
+    # A killed sweep's manifest temporary (its content is the proof): removed below.
+    if [[ $name =~ ^\.rrr-sim\.tmp-[0-9]+$ && -f "$dir/$name" && ! -L "$dir/$name" ]] &&
+       [[ $(head -2 "$dir/$name") == $'rrr-sim manifest 1\ncommand sweep' ]]; then
+      own_tmp+=("$dir/$name")
+      continue
+    fi
     path="$dir/$name"
     if [[ -L $path ]]; then
       entry=""
@@ -108,6 +115,7 @@ done
   printf '%s\n' "${entries[@]}" | LC_ALL=C sort -u
 } > "$manifest.tmp-$$"
 mv -f "$manifest.tmp-$$" "$manifest"
+((${#own_tmp[@]})) && rm -f -- "${own_tmp[@]}"
 for e in "${listed[@]}"; do
   [[ $e == */ || -L "$dir/$e" || ! -f "$dir/$e" ]] || rm -f -- "${dir:?}/$e"
 done

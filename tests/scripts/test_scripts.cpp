@@ -412,8 +412,17 @@ TEST_CASE("sweep.sh writes only into its own folder and replaces only its own fi
   CHECK(rrr::test::slurp(where + "/notes.err").find("holds notes.txt") != std::string::npos);
   CHECK(rrr::test::slurp(own + "/notes.txt") == "notes\n");
   CHECK(rrr::test::slurp(own + "/cases.txt") == "8 1\n9 1\n");
-  // rrr-sim refuses the sweep's folder as another command's.
+  // A killed sweep's manifest temporary is its own (removed); a file of that name that holds
+  // no sweep manifest is the user's (refused, kept).
   fs::remove(own + "/notes.txt");
+  std::ofstream(own + "/.rrr-sim.tmp-12345") << "my notes\n";
+  CHECK(sh(sweep + " -o " + own + " '8' '1' -- --set trajectory.duration=0.3 2>/dev/null") == 2);
+  CHECK(rrr::test::slurp(own + "/.rrr-sim.tmp-12345") == "my notes\n");
+  fs::copy_file(own + "/.rrr-sim", own + "/.rrr-sim.tmp-12345",
+                fs::copy_options::overwrite_existing);
+  CHECK(sh(sweep + " -o " + own + " '8' '1' -- --set trajectory.duration=0.3 2>/dev/null") == 0);
+  CHECK_FALSE(fs::exists(own + "/.rrr-sim.tmp-12345"));
+  // rrr-sim refuses the sweep's folder as another command's.
   CHECK(sh(kBin + " run -q -o " + own + " 2>" + where + "/run.err") == 2);
   CHECK(rrr::test::slurp(where + "/run.err").find("a sweep folder") != std::string::npos);
 }
