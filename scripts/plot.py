@@ -743,17 +743,17 @@ def main():
         built = os.path.join(here, "..", "build", "rrr-sim")
         a.rrr_sim = built if os.access(built, os.X_OK) else shutil.which("rrr-sim")
         if not a.rrr_sim:
-            sys.exit(f"error: no rrr-sim: neither {os.path.normpath(built)} nor rrr-sim on PATH "
-                     "(build it, install it, or give --rrr-sim)")
+            fail(f"no rrr-sim: neither {os.path.normpath(built)} nor rrr-sim on PATH "
+                 "(build it, install it, or give --rrr-sim)")
     global FOLDER, plt
     out = a.out or os.path.join(a.result, "plots")
     if not os.path.isdir(a.result):
-        sys.exit(f"error: {a.result}: not a folder")
+        fail(f"{a.result}: not a folder")
     kinds = [os.path.exists(os.path.join(a.result, f))
              for f in ("summary.json", "history.csv", "pareto.csv")]
     if not any(kinds):  # before anything is written
-        sys.exit(f"error: {a.result}: neither a run folder (summary.json) nor a tune folder "
-                 "(history.csv)")
+        fail(f"{a.result}: neither a run folder (summary.json) nor a tune folder "
+             "(history.csv)")
     if kinds[1]:
         need("yaml")  # the tune's objective, the convergence plot's axis
     if os.path.lexists(out) and not os.path.isdir(out):

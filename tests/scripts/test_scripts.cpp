@@ -77,7 +77,11 @@ TEST_CASE("plot.py draws every figure of a run and a tune as PNG and SVG", "[scr
              " --set trajectory.duration=0.4 --population 8 --generations 2 --pareto 2") == 0);
   REQUIRE(sh(kScripts + "/plot.py " + front + " --rrr-sim " + kBin + " > /dev/null") == 0);
   CHECK(png_size(front + "/plots/pareto.png") == std::make_pair(880u, 495u));
-  CHECK(sh(kScripts + "/plot.py " + tmp("nothing") + " 2>/dev/null") != 0);
+  // Bad usage exits 2, as rrr-sim's: a missing folder, a folder that is no result.
+  CHECK(sh(kScripts + "/plot.py " + tmp("nothing") + " --rrr-sim " + kBin + " 2>/dev/null") == 2);
+  const std::string plain = tmp("plot-plain");
+  fs::create_directories(plain);
+  CHECK(sh(kScripts + "/plot.py " + plain + " --rrr-sim " + kBin + " 2>/dev/null") == 2);
 }
 
 TEST_CASE("plot.py on a tune that found nothing says so, without a traceback", "[scripts]") {
