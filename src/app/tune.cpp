@@ -73,11 +73,11 @@ std::string violated_constraints(const ga::Evaluation& e, double bound, double v
 }
 
 /// The tuned rows carry what a reader must know: a torque above a bound, a tune cut short.
-void mark_tuned_rows(std::vector<ControllerRun>& rows, size_t first, const SearchResult& r,
-                     int planned, double bound, double variation_bound) {
+void mark_tuned_rows(std::vector<ControllerRun>& rows, size_t first, const std::string& tuned,
+                     const SearchResult& r, int planned, double bound, double variation_bound) {
   for (size_t k = first; k < rows.size(); ++k) {
     SimulationResult& s = rows[k].result;
-    if (s.status != "ok" || rows[k].name.rfind("fuzzy_pd_tuned", 0) != 0) continue;
+    if (s.status != "ok" || rows[k].name.rfind(tuned, 0) != 0) continue;
     char why[160];
     if (r.interrupted) {
       std::snprintf(why, sizeof why, "incomplete: tuning interrupted after generation %d of %d",
@@ -326,14 +326,19 @@ TuneOutcome tune(const Config& config, const TuneOptions& opt) {
   out.torque_bound = bound;
   const size_t first_tuned_row = rows.size();
   const Candidate best = layout.decode(x);
-  const ControllerConfig tuned = with_candidate(fuzzy, "fuzzy_pd_tuned", best);
+  // interface.md's row names for the paper's fuzzy PD; an imported controller's rows carry
+  // its own name, as its `_level1` row and tuned.yaml do.
+  const std::string tuned_row =
+      fuzzy.type == ControllerType::Fis ? fuzzy.name + "_tuned" : "fuzzy_pd_tuned";
+  const ControllerConfig tuned = with_candidate(fuzzy, tuned_row, best);
   rows.push_back(run_controller(a, tuned, nullptr, false));
   // Robust tuning: the PD and the tuned fuzzy PD in every further scenario too.
   for (size_t k = 1; k < a.scenarios.size(); ++k) {
     rows.push_back(run_controller(a, l1.pd, &a.scenarios[k], false));
     rows.push_back(run_controller(a, tuned, &a.scenarios[k], false));
   }
-  mark_tuned_rows(rows, first_tuned_row, r, tc.generations, bound, tc.torque_variation_bound);
+  mark_tuned_rows(rows, first_tuned_row, tuned_row, r, tc.generations, bound,
+                  tc.torque_variation_bound);
   write_file_atomically(opt.dir + "/summary.csv", summary_csv(rows));
   out.simulations = cache.computed();
   out.wall_s = seconds_since(start);

@@ -234,6 +234,29 @@ TEST_CASE(
   CHECK(run[1][1] == rb.back()[1]);
 }
 
+TEST_CASE("An imported controller's summary rows and tuned.yaml carry its own name",
+          "[imported][cli]") {
+  const std::string dir = scratch("own-name");
+  const std::string config = std::string(RRR_SOURCE_DIR) + "/configs/my_flc.yaml";
+  const Outcome tune = rrr_sim("tune -q " + config +
+                               " --population 4 --generations 1 --set "
+                               "trajectory.duration=0.3 -o " +
+                               dir + "/t");
+  INFO(tune.err);
+  REQUIRE(tune.status == 0);
+  const std::vector<std::vector<std::string>> rows = text_rows(dir + "/t/summary.csv");
+  REQUIRE(rows.size() == 4);
+  CHECK(rows[1][0] == "pd");
+  CHECK(rows[2][0] == "my_flc_level1");
+  CHECK(rows[3][0] == "my_flc_tuned");
+  // tuned.yaml's run: the same row, by the same name.
+  REQUIRE(rrr_sim("run -q " + dir + "/t/tuned.yaml -o " + dir + "/run").status == 0);
+  const std::vector<std::vector<std::string>> run = text_rows(dir + "/run/summary.csv");
+  REQUIRE(run.size() == 4);  // pd, fuzzy_pd, my_flc_tuned
+  CHECK(run[3][0] == "my_flc_tuned");
+  CHECK(run[3][1] == rows[3][1]);
+}
+
 TEST_CASE("scaling: auto gives an imported controller level 1's scaling, as for fuzzy_pd",
           "[imported][cli]") {
   const std::string dir = scratch("auto");
