@@ -66,6 +66,15 @@ add_test(NAME scripts.setup_lock
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/setup_lock_test.sh ${CMAKE_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/tmp/setup-lock)
 set_tests_properties(scripts.setup_lock PROPERTIES SKIP_RETURN_CODE 77)
+# The README's first command and plot.py on a fresh Debian 12 (debootstrap, a clean clone, apt's
+# locks held for 30 s): root, network, ~20 min on 2 cores; opt-in (docs/setup.md).
+option(RRR_NEWCOMER_TEST "register the fresh-machine test (tests/newcomer_test.sh, label slow)" OFF)
+if(RRR_NEWCOMER_TEST)
+  add_test(NAME scripts.newcomer
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/newcomer_test.sh
+                   ${CMAKE_CURRENT_BINARY_DIR}/tmp/newcomer ${CMAKE_SOURCE_DIR})
+  set_tests_properties(scripts.newcomer PROPERTIES LABELS slow SKIP_RETURN_CODE 77 TIMEOUT 5400)
+endif()
 add_test(NAME scripts.animation
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/animation_test.py $<TARGET_FILE:rrr-sim>
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/animation)
