@@ -73,7 +73,9 @@ wait_for_locks() {
         exit 1
       fi
       if [[ $said != "$file $holder" ]]; then
-        echo "setup: waiting for process $holder ($(ps -o comm= -p "$holder" 2>/dev/null ||
+        # Its name from /proc, not ps: a minimal Debian (debootstrap minbase, many containers)
+        # has no procps, and the message said "process 30154 (?)".
+        echo "setup: waiting for process $holder ($(cat "/proc/$holder/comm" 2>/dev/null ||
              echo "?")) to release $file (up to $((lock_deadline - SECONDS)) s more)" >&2
         said="$file $holder"
       fi
