@@ -98,8 +98,8 @@ if ((${#missing[@]})); then
   plan=$(apt-get install --simulate -q "${missing[@]}" 2>/dev/null || true)
   new=$(grep -c '^Inst [^ ]* (' <<<"$plan" || true)
   upgrades=$(awk '/^Inst [^ ]+ \[/ {printf " %s", $2}' <<<"$plan")
-  echo "setup: apt-get will install $new packages (these and what they need)" \
-       "${upgrades:+and upgrade$upgrades}" >&2
+  msg="setup: apt-get will install $new packages (these and what they need)"
+  echo "$msg${upgrades:+ and upgrade$upgrades}" >&2
   wait_for_locks "${dpkg_locks[@]}" "${archives_dir%/}/lock"
   apt_get install -y "${missing[@]}"
 fi
