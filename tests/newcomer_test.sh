@@ -171,5 +171,5 @@ for phase in bootstrap clone "lock wait" "apt-get update and install" "build of 
              "rrr-sim run" plot.py total; do
   printf 'newcomer test: %-28s %s\n' "$phase" "${took[$phase]}"
 done
-((${#failed[@]} == 0)) || fail "${#failed[@]} check(s) failed: $(printf '%s; ' "${failed[@]}")"
+((${#failed[@]} == 0)) || fail "${#failed[@]} check(s) failed (above)"
 say "passed ($(nproc) cores, $(date -u +%F))"
