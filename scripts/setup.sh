@@ -84,7 +84,9 @@ wait_for_locks() {
         exit 1
       fi
       if [[ $said != "$file $holder" ]]; then
-        echo "setup: waiting for process $holder ($(ps -o comm= -p "$holder" 2>/dev/null ||
+        # Its name from /proc, not ps: a minimal Debian (debootstrap minbase, many containers)
+        # has no procps, and the message said "process 30154 (?)".
+        echo "setup: waiting for process $holder ($(cat "/proc/$holder/comm" 2>/dev/null ||
              echo "?")) to release $file (up to $((lock_deadline - SECONDS)) s more)" >&2
         said="$file $holder"
       fi
@@ -107,8 +109,8 @@ if ((${#missing[@]})); then
   plan=$(apt-get install --simulate -q "${missing[@]}" 2>/dev/null || true)
   new=$(grep -c '^Inst [^ ]* (' <<<"$plan" || true)
   upgrades=$(awk '/^Inst [^ ]+ \[/ {printf " %s", $2}' <<<"$plan")
-  echo "setup: apt-get will install $new packages (these and what they need)" \
-       "${upgrades:+and upgrade$upgrades}" >&2
+  msg="setup: apt-get will install $new packages (these and what they need)"
+  echo "$msg${upgrades:+ and upgrade$upgrades}" >&2
   wait_for_locks "${dpkg_locks[@]}" "${archives_dir%/}/lock"
   apt_get install -y "${missing[@]}"
 fi
