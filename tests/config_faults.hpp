@@ -247,6 +247,28 @@ inline const std::vector<ConfigFault>& config_faults() {
   return faults;
 }
 
+// ---- review of issue 21: the names a tune derives (tuned.yaml's `<name>_tuned`) ----
+// Configs that load for a run (and so as a tuned.yaml, which `run DIR/tuned.yaml` and a Pareto
+// point's reproduction load) but that `rrr-sim tune` refuses at load (ConfigUse::Tune): the
+// tuned.yaml it would write could not be loaded.
+inline const std::vector<ConfigFault>& tune_config_faults() {
+  static const std::vector<ConfigFault> faults = {
+      {"controllers:\n  - {name: pd, type: pd}\n  - {name: fuzzy_pd, type: fuzzy_pd}\n  - "
+       "{name: Fuzzy_PD_tuned, type: pd}\n",
+       "x.yaml:4:12",
+       "controllers.2.name 'Fuzzy_PD_tuned' is the name tuned.yaml gives the tuned 'fuzzy_pd' "
+       "(fuzzy_pd_tuned): rename this controller"},
+      // 95 characters: `<name>_tuned` has 101.
+      {"controllers:\n  - {name: pd, type: pd}\n  - {name: "
+       "aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa"
+       "aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa, type: fuzzy_pd}\ntuning:\n  controller: "
+       "aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa"
+       "aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa\n",
+       "x.yaml:5:15", "' is too long to tune: tuned.yaml names the tuned controller 'aaaa"},
+  };
+  return faults;
+}
+
 // ---- issue 12a (tuning): command-line faults of `rrr-sim tune` ----
 // Each must exit 2 with a message naming the flag and its rule, and write nothing.
 struct CliFault {
@@ -276,6 +298,10 @@ inline const std::vector<CliFault>& tune_cli_faults() {
        "population (elite 100, population"},
       {"--set \"tuning.x$(printf '\\033')=1\"",
        "--set tuning.x\\x1b=1: tuning.x\\x1b is not a known key"},
+      // ---- review of issue 21: a --set that makes tuned.yaml's name another controller's ----
+      {"--set controllers.0.name=fuzzy_pd_tuned",
+       "error: --set controllers.0.name=fuzzy_pd_tuned: controllers.0.name 'fuzzy_pd_tuned' is "
+       "the name tuned.yaml gives the tuned 'fuzzy_pd' (fuzzy_pd_tuned): rename this controller"},
       {"--set controllers.0.name=" + std::string(300, 'a'),
        "--set controllers.0.name=aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa"},
   };

@@ -76,7 +76,7 @@ void setup_tune(CLI::App& app, Action& action) {
       // -o "" is a mistake, not "the default folder": only an absent -o means the default.
       if (output->count() > 0 && opt->dir.empty())
         throw UsageError("-o \"\": the output folder name is empty");
-      Config config = load(opt->config, opt->sets);
+      Config config = load(opt->config, opt->sets, ConfigUse::Tune);
       // The flags after the config, over the file and the --sets: CLI11 checked each against
       // its rule, so a fault is the flag's, named as the user typed it (as a --set, a wrong
       // --algorithm blamed a `--set tuning.algorithm=...` never typed).

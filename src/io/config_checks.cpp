@@ -262,8 +262,7 @@ struct Checker {
       fail("tuning.crossover_fraction",
            "must be <= 1 (got " + format_number(t.crossover_fraction) + ")");
     if (t.bits > kMaxBits) fail("tuning.bits", "must be <= " + std::to_string(kMaxBits));
-    if (t.algorithm == SearchAlgorithm::Ga && t.polish != Polish::None &&
-        w.use == ConfigUse::Everything)
+    if (t.algorithm == SearchAlgorithm::Ga && t.polish != Polish::None && uses_everything(w.use))
       w.notes.push_back(w.where(node_at(root, "tuning.polish"), "tuning.polish") +
                         ": tuning.polish is ignored by the ga (it polishes an NLopt algorithm's "
                         "result)");
@@ -287,6 +286,7 @@ struct Checker {
           fail("tuning.controller",
                "'" + k.name + "' is imported (type: fis): " + why + "; set tuning.genes: scaling");
       }
+    if (w.use == ConfigUse::Tune) tuned_name(t, controllers);
     for (size_t k = 0; k < t.scenarios.size(); ++k) {
       const std::string path = "tuning.scenarios." + std::to_string(k);
       const ScenarioConfig& sc = t.scenarios[k];
@@ -318,6 +318,40 @@ struct Checker {
       if (v >= kMaxRelativeError)
         fail(std::string("tuning.monte_carlo.") + k,
              "must be < " + format_number(kMaxRelativeError) + " (a relative error)");
+  }
+
+  /// The names a tune derives from the tuned controller's (tune.cpp): tuned.yaml holds it
+  /// renamed `<name>_tuned`, and `run DIR/tuned.yaml`, `rrr-sim report` and a Pareto point's
+  /// reproduction load that file, so the new name must load: no longer than kMaxNameChars and
+  /// no other controller's (ignoring case, as unique_names). The summary's other rows (pd,
+  /// fuzzy_pd_uniform, fuzzy_pd_paper, `<name>_level1`, fuzzy_pd_tuned) are fixed or end in
+  /// `_level1`, so they never repeat one another, and name no folder. Only the tune checks
+  /// this: tuned.yaml itself would fail it once `<name>_tuned_tuned` is too long.
+  void tuned_name(const TuningConfig& t, const std::vector<ControllerConfig>& controllers) {
+    size_t tuned = controllers.size();
+    for (size_t k = 0; k < controllers.size() && tuned == controllers.size(); ++k)
+      if (controllers[k].name == t.controller) tuned = k;
+    if (tuned == controllers.size()) return;  // no such controller: the tune says so
+    const std::string name = t.controller + "_tuned";
+    const std::string own = "controllers." + std::to_string(tuned) + ".name";
+    if (name.size() > kMaxNameChars) {
+      fail(blamed({"tuning.controller", own}),
+           "'" + t.controller + "' is too long to tune: tuned.yaml names the tuned controller '" +
+               t.controller + "_tuned', longer than " + std::to_string(kMaxNameChars) +
+               " characters (a controller's name may have at most " +
+               std::to_string(kMaxNameChars - 6) + " to be tuned)");
+      return;
+    }
+    for (size_t k = 0; k < controllers.size(); ++k)
+      if (k != tuned && same_name(controllers[k].name, name)) {
+        const std::string other = "controllers." + std::to_string(k) + ".name";
+        const std::string key = blamed({other, "tuning.controller"});
+        fail(key, "'" + controllers[k].name + "' is the name tuned.yaml gives the tuned '" +
+                      t.controller + "' (" + name + "): " +
+                      (key == other ? "rename this controller" : "tune another controller") +
+                      ", or tuned.yaml could not be loaded");
+        break;
+      }
   }
 
   /// Two entries of a list with one name (ignoring case: one folder on a case-insensitive

@@ -194,7 +194,7 @@ class ReadArchive {
     const bool fll = file.size() > 4 && file.compare(file.size() - 4, 4, ".fll") == 0;
     const bool maxima = d.defuzz == DefuzzMethod::Som || d.defuzz == DefuzzMethod::Lom ||
                         d.defuzz == DefuzzMethod::Mom;
-    if (!fll || !maxima || s_.walker().use != ConfigUse::Everything) return;
+    if (!fll || !maxima || !uses_everything(s_.walker().use)) return;
     s_.walker().notes.push_back(
         s_.walker().where(s_.get(k), s_.join(k)) + ": '" + file + "' defuzzifies by " +
         enum_name(d.defuzz) +
@@ -384,7 +384,7 @@ Config parse_config(const std::string& text, const std::string& source, const st
   check_values(w, root, c);
   if (!w.errors.empty()) throw ConfigError(w.errors);
   c.warnings = w.notes;
-  if (use != ConfigUse::Everything) return c;  // ik, fk, workspace, fis: no trajectory
+  if (!uses_everything(use)) return c;  // ik, fk, workspace, fis: no trajectory
   check_paths(w, root, c);
   if (!w.errors.empty()) throw ConfigError(w.errors);
   return c;

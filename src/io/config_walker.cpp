@@ -119,7 +119,7 @@ YAML::Node node_at(const YAML::Node& root, const std::string& path) {
 }
 
 bool Walker::ignored(const std::string& path, Fault kind) const {
-  if (use == ConfigUse::Everything || kind == Fault::Structure) return false;
+  if (uses_everything(use) || kind == Fault::Structure) return false;
   for (const auto& [u, section] : kSectionsUsed)
     if (u == use && within(path, section)) return false;
   return true;

@@ -639,6 +639,23 @@ TEST_CASE("tune's command-line faults name the flag and the rule, exit 2, write 
   }
 }
 
+TEST_CASE("tune refuses at load a config whose tuned.yaml could not be loaded",
+          "[tuning][faults][cli]") {
+  for (const auto& f : test::tune_config_faults()) {
+    const std::string d = tmp("tuned-name"), cfg = tmp("tuned-name.yaml");
+    std::ofstream(cfg) << f.yaml;
+    // Short, should it run at all.
+    const Outcome o = sh(std::string(RRR_SIM_BINARY) + " tune -q " + cfg +
+                         " --set trajectory.duration=0.6 --population 4 --generations 1 -o " + d);
+    INFO(f.yaml << "\n--> " << o.err);
+    CHECK(o.status == 2);
+    CHECK(o.err.rfind("error: " + cfg + std::string(f.where).substr(6) + ": ", 0) == 0);
+    CHECK(o.err.find(f.says) != std::string::npos);
+    CHECK(std::count(o.err.begin(), o.err.end(), '\n') == 1);
+    CHECK_FALSE(fs::exists(d));
+  }
+}
+
 TEST_CASE("An NLopt search is interrupted only if the stop request cut it short",
           "[tuning][faults]") {
   // The quadratic of "Each NLopt algorithm finds a known constrained optimum", without

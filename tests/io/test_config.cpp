@@ -36,6 +36,32 @@ TEST_CASE("Bad configs are refused with file, line, column and key", "[config]")
   }
 }
 
+TEST_CASE("tune refuses a config whose tuned.yaml could not be loaded; a run accepts it",
+          "[config]") {
+  // The tuned controller's `<name>_tuned` (tuned.yaml): another controller's name, or too
+  // long. A run (and so tuned.yaml itself, loaded by `run DIR/tuned.yaml` and by a Pareto
+  // point's reproduction) loads it: only the tune derives that name.
+  for (const rrr::test::ConfigFault& f : rrr::test::tune_config_faults()) {
+    INFO("config:\n" << f.yaml);
+    CHECK(errors_of(f.yaml).empty());
+    std::vector<std::string> errors;
+    try {
+      parse_config(f.yaml, "x.yaml", ".", {}, ConfigUse::Tune);
+    } catch (const ConfigError& e) {
+      errors = e.errors();
+    }
+    REQUIRE(errors.size() == 1);
+    INFO("got: " << errors.front());
+    CHECK(errors.front().rfind(std::string(f.where) + ": ", 0) == 0);
+    CHECK(errors.front().find(f.says) != std::string::npos);
+  }
+  // 94 characters give a tuned name of exactly 100: accepted.
+  const std::string name(94, 'b');
+  CHECK_NOTHROW(parse_config("controllers:\n  - {name: " + name +
+                                 ", type: fuzzy_pd}\ntuning:\n  controller: " + name + "\n",
+                             "x.yaml", ".", {}, ConfigUse::Tune));
+}
+
 TEST_CASE("Every fault of a file is reported together", "[config]") {
   const auto errors = errors_of("manipulator:\n  l1: -1\n  l2: 0\nsimulation:\n  rtol: -1\n");
   REQUIRE(errors.size() == 3);

@@ -187,9 +187,15 @@ class ConfigError : public std::runtime_error {
 };
 
 /// What a command uses of a config. Every command refuses a config's structural faults; only
-/// the parts it uses are checked for their values (run and tune: everything, with the
-/// trajectory's reachability; ik, fk, workspace: the manipulator; fis: the controllers).
-enum class ConfigUse { Everything, Manipulator, Controllers };
+/// the parts it uses are checked for their values (run: everything, with the trajectory's
+/// reachability; tune: everything and the names its tuned.yaml derives, Tune; ik, fk,
+/// workspace: the manipulator; fis: the controllers).
+enum class ConfigUse { Everything, Manipulator, Controllers, Tune };
+
+/// Whether a command of that use checks every section (run and tune).
+inline bool uses_everything(ConfigUse u) {
+  return u == ConfigUse::Everything || u == ConfigUse::Tune;
+}
 
 /// Parses a config text. `source` names it in messages, `base_dir` resolves relative file
 /// paths; each override "a.b.0.c=VALUE" replaces one value (VALUE is read as YAML) before
