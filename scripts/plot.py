@@ -74,6 +74,12 @@ class ResultFolder:
             fail(f"{path}: another rrr-sim{holder} is writing this folder; wait for it to end")
         manifest = os.path.join(path, MANIFEST)
         if not os.path.isfile(manifest) or os.path.islink(manifest):
+            enclosing = enclosing_folder(path)
+            if enclosing:
+                where, command = enclosing
+                fail(f"{path}: inside the {command} folder {where} (its {MANIFEST} manifest "
+                     f"lists it; {path} has none of its own): plot the whole folder with "
+                     f"scripts/plot.py {where}, or this one alone with --out outside {where}")
             fail(f"{path}: not a folder rrr-sim wrote (no {MANIFEST} manifest); give a run, "
                  "tune or pareto folder, or --out elsewhere")
         with open(manifest) as f:
@@ -137,6 +143,31 @@ class ResultFolder:
             f.flush()
             os.fsync(f.fileno())
         os.rename(tmp, manifest)
+
+
+def enclosing_folder(path):
+    """(the folder as path names it, its command) for the nearest folder above path whose
+    manifest lists path as a folder (a --pareto point's P/pareto/k is P's), else None."""
+    where = os.path.abspath(path)
+    up = os.path.dirname(where)
+    while True:
+        manifest = os.path.join(up, MANIFEST)
+        if os.path.isfile(manifest) and not os.path.islink(manifest):
+            try:
+                with open(manifest) as f:
+                    lines = f.read().splitlines()
+            except OSError:
+                return None
+            rel = os.path.relpath(where, up)
+            if len(lines) < 2 or not lines[1].startswith("command ") or rel + "/" not in lines:
+                return None
+            given = os.path.normpath(path)
+            named = ("." if given == rel else
+                     given[:-len(rel) - 1] if given.endswith("/" + rel) else up)
+            return (named or "/", lines[1][len("command "):])
+        if os.path.dirname(up) == up:
+            return None
+        up = os.path.dirname(up)
 
 
 def fail(message):

@@ -456,16 +456,22 @@ ReportOutcome report(const ReportOptions& options) {
     throw OutputError(out.path +
                       ": exists and is not a page rrr-sim report wrote; move it away or choose "
                       "another -o");
-  // Everything that can be refused (a folder's missing or bad file) is read first, so that a
-  // refused report touches nothing, the manifest included.
+  // The folder's lock first (a --pareto point's: its Pareto folder's), then its files read:
+  // a command writing it meanwhile (a run ending) would give a page of mixed data. A page
+  // inside it is checked now (never over a file of the user's) and listed in its manifest
+  // only once everything that can be refused (a folder's missing or bad file) is read, so
+  // that a refused report touches nothing, the manifest included.
+  std::vector<std::string> page;
+  if (!rel.empty()) page.push_back(rel);
+  OutputFolder held = lock_to_read(options.dir, page,
+                                   "report the whole folder with `rrr-sim report {}`, or this "
+                                   "one alone with -o outside {}");
   const std::string data = report_data(options.dir, &out);
   const std::string html = report_html("rrr-sim report: " + folder_name(options.dir), data);
   out.bytes = html.size();
-  // A page inside the result folder is listed in its manifest before it is written
-  // (docs/files.md), so that a later run replaces it and a file of the user's of that name is
-  // never overwritten; the folder stays locked while the page is written.
-  OutputFolder held;
-  if (!rel.empty()) held = add_to_manifest(options.dir, {rel});
+  // Listed before it is written (docs/files.md), so that a later run replaces it; the folder
+  // stays locked while the page is written.
+  held.add_reserved();
   write_output_file(out.path, html);
   return out;
 }

@@ -230,9 +230,10 @@ struct OutputFolder::State {
   fs::path where;   ///< absolute, normalised (to match the paths written)
   int fd = -1;      ///< the folder, flock'ed; -1 for a subfolder of a held folder
   Manifest manifest;
-  bool clear_pending = false;      ///< remove every listed entry at the first write
-  std::vector<std::string> stale;  ///< killed runs' temporaries, removed at the first write
-  bool forget_writers = false;     ///< the first write replaces the writers by this process
+  bool clear_pending = false;         ///< remove every listed entry at the first write
+  std::vector<std::string> stale;     ///< killed runs' temporaries, removed at the first write
+  bool forget_writers = false;        ///< the first write replaces the writers by this process
+  std::vector<std::string> reserved;  ///< entries checked by lock_to_read, for add_reserved
   std::mutex mutex;
 };
 
@@ -339,8 +340,9 @@ void add_entries(OutputFolder::State& s, const std::vector<std::string>& entries
   if (changed) write_manifest(s);
 }
 
-/// Opens and locks dir, or refuses naming the process that holds it.
-int lock_folder(const std::string& dir) {
+/// Opens and locks dir, or refuses naming the process that holds it (advice: what to do).
+int lock_folder(const std::string& dir,
+                const std::string& advice = "wait for it to end or choose another -o") {
   const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) throw OutputError(dir + ": cannot open the output folder (" + errno_text() + ")");
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
@@ -351,7 +353,7 @@ int lock_folder(const std::string& dir) {
       throw OutputError(dir + ": cannot lock the output folder (" + std::strerror(why) + ")");
     throw OutputError(dir + ": another rrr-sim" +
                       (holder > 0 ? " (process " + std::to_string(holder) + ")" : std::string()) +
-                      " is writing this folder; wait for it to end or choose another -o");
+                      " is writing this folder; " + advice);
   }
   return fd;
 }
@@ -463,7 +465,57 @@ OutputFolder prepare_output_dir(const std::string& dir, const std::string& comma
   return folder;
 }
 
-OutputFolder add_to_manifest(const std::string& dir, const std::vector<std::string>& entries) {
+namespace {
+
+/// The folder whose manifest lists dir, a folder without a manifest of its own (a --pareto
+/// point's P/pareto/k is P's), as dir names it ("P" of "P/pareto/k"), and its command; "" when
+/// dir has a manifest or the nearest enclosing manifest does not list it.
+std::pair<std::string, std::string> enclosing_folder(const std::string& dir) {
+  if (fs::exists(fs::symlink_status(dir + "/" + kManifestName))) return {};
+  const fs::path where = normal(dir);
+  for (fs::path up = where.parent_path(); !up.empty(); up = up.parent_path()) {
+    Manifest m;
+    try {
+      if (!read_manifest(up.string(), m)) {
+        if (up == up.root_path()) break;
+        continue;
+      }
+    } catch (const OutputError&) {
+      break;
+    }
+    const std::string rel = inside(where, up);
+    if (rel.empty() || !m.entries.count(rel + "/")) break;
+    // The enclosing folder as dir names it: dir without rel's components.
+    std::string given = fs::path(dir).lexically_normal().generic_string();
+    while (given.size() > 1 && given.back() == '/') given.pop_back();
+    std::string named = up.string();
+    if (given == rel)
+      named = ".";
+    else if (given.size() > rel.size() &&
+             given.compare(given.size() - rel.size() - 1, std::string::npos, "/" + rel) == 0)
+      named = given.substr(0, given.size() - rel.size() - 1);
+    return {named.empty() ? "/" : named, m.command};
+  }
+  return {};
+}
+
+void check_new_entries(OutputFolder::State& s, const std::vector<std::string>& entries);
+
+/// The refusal of a later writer into dir, a folder an enclosing folder's manifest lists.
+[[noreturn]] void refuse_enclosed(const std::string& dir, const std::string& enclosing,
+                                  const std::string& command, const std::string& advice) {
+  std::string said = advice;  // "{}" stands for the enclosing folder
+  for (size_t at = said.find("{}"); at != std::string::npos; at = said.find("{}", at))
+    said.replace(at, 2, enclosing);
+  throw OutputError(dir + ": inside the " + command + " folder " + enclosing + " (its " +
+                    kManifestName + " manifest lists it; " + dir +
+                    " has none of its own): " + said);
+}
+
+}  // namespace
+
+OutputFolder lock_to_read(const std::string& dir, const std::vector<std::string>& entries,
+                          const std::string& enclosed_advice) {
   OutputFolder folder;
   folder.state_ = std::make_unique<OutputFolder::State>();
   OutputFolder::State& s = *folder.state_;
@@ -471,30 +523,19 @@ OutputFolder add_to_manifest(const std::string& dir, const std::vector<std::stri
   s.where = normal(dir);
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw OutputError(dir + ": is not a folder");
-  s.fd = lock_folder(dir);
+  // A --pareto point is written under its Pareto folder's lock: read it under that lock.
+  const auto [enclosing, command] = enclosing_folder(dir);
+  if (!enclosing.empty() && !entries.empty())
+    refuse_enclosed(dir, enclosing, command, enclosed_advice);
+  s.fd = lock_folder(enclosing.empty() ? dir : enclosing, "wait for it to end");
   try {
-    if (!read_manifest(dir, s.manifest))
-      throw OutputError(dir + ": not a folder rrr-sim wrote (no .rrr-sim manifest); give a " +
-                        "run, tune or pareto folder");
-    std::vector<std::string> added;
-    for (const std::string& e : entries) {
-      const bool is_folder = !e.empty() && e.back() == '/';
-      const std::string rel = is_folder ? e.substr(0, e.size() - 1) : e;
-      if (!valid_entry(e)) throw OutputError(dir + ": '" + echo(e) + "' is not a path inside it");
-      for (const std::string& step : entries_of(rel, is_folder)) {
-        const bool step_folder = step.back() == '/';
-        const std::string path = dir + "/" + (step_folder ? step.substr(0, step.size() - 1) : step);
-        const fs::file_status st = fs::symlink_status(path, ec);
-        const bool fits = step_folder ? fs::is_directory(st) : fs::is_regular_file(st);
-        if (fs::exists(st) && !(fits && s.manifest.entries.count(step)))
-          throw OutputError(dir + ": the output folder holds " + echo(step) +
-                            (fs::is_symlink(st) ? " (a symbolic link)" : "") +
-                            ", which rrr-sim did not write (its .rrr-sim manifest does not " +
-                            "list it); move it away first");
-        added.push_back(step);
-      }
+    if (!read_manifest(dir, s.manifest)) {
+      if (!entries.empty())
+        throw OutputError(dir + ": not a folder rrr-sim wrote (no .rrr-sim manifest); give a " +
+                          "run, tune or pareto folder");
+      return folder;  // read only: no manifest to add to (a folder of an older version)
     }
-    add_entries(s, added);
+    check_new_entries(s, entries);
   } catch (...) {
     ::close(s.fd);
     throw;
@@ -504,7 +545,45 @@ OutputFolder add_to_manifest(const std::string& dir, const std::vector<std::stri
   return folder;
 }
 
+void OutputFolder::add_reserved() {
+  if (!state_ || state_->reserved.empty()) return;
+  add_entries(*state_, state_->reserved);
+  state_->reserved.clear();
+}
+
+OutputFolder add_to_manifest(const std::string& dir, const std::vector<std::string>& entries) {
+  OutputFolder folder = lock_to_read(dir, entries, "write into {} or outside it");
+  folder.add_reserved();
+  return folder;
+}
+
 namespace {
+
+/// Checks that entries (paths relative to s's folder) can be listed: none exists unlisted
+/// (a file of the user's); keeps them in s.reserved for add_reserved.
+void check_new_entries(OutputFolder::State& s, const std::vector<std::string>& entries) {
+  const std::string& dir = s.dir;
+  std::error_code ec;
+  std::vector<std::string> added;
+  for (const std::string& e : entries) {
+    const bool is_folder = !e.empty() && e.back() == '/';
+    const std::string rel = is_folder ? e.substr(0, e.size() - 1) : e;
+    if (!valid_entry(e)) throw OutputError(dir + ": '" + echo(e) + "' is not a path inside it");
+    for (const std::string& step : entries_of(rel, is_folder)) {
+      const bool step_folder = step.back() == '/';
+      const std::string path = dir + "/" + (step_folder ? step.substr(0, step.size() - 1) : step);
+      const fs::file_status st = fs::symlink_status(path, ec);
+      const bool fits = step_folder ? fs::is_directory(st) : fs::is_regular_file(st);
+      if (fs::exists(st) && !(fits && s.manifest.entries.count(step)))
+        throw OutputError(dir + ": the output folder holds " + echo(step) +
+                          (fs::is_symlink(st) ? " (a symbolic link)" : "") +
+                          ", which rrr-sim did not write (its .rrr-sim manifest does not " +
+                          "list it); move it away first");
+      added.push_back(step);
+    }
+  }
+  s.reserved = added;
+}
 
 /// Adds each path (a folder's when folder[k]) to the manifest of the held folder holding it,
 /// one rewrite per folder.

@@ -2,6 +2,9 @@
 // rrr-sim report: the page's data against the folder it shows (the frames are trajectory.csv's
 // poses with the mechanism closed at each, the decimation keeps the peak error), the size
 // budget, the errors of a folder that is not a result, and the page as an rrr-sim file.
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -231,6 +234,77 @@ TEST_CASE("report: a refused report leaves the folder as it was (manifest includ
   CHECK(o.err.find("tuned.yaml") != std::string::npos);
   CHECK(slurp(dir + "/.rrr-sim") == manifest);
   CHECK(!fs::exists(dir + "/report.html"));
+}
+
+TEST_CASE("report: the folder is locked before it is read; a writer holding it refuses it",
+          "[report][cli]") {
+  // A command writing the folder (here this process, holding its lock as a run does) could
+  // end between the reading and the page: report takes the lock first, so it refuses before
+  // it reads anything, with the page inside the folder or elsewhere.
+  const std::string dir = tmp("locked"), page = tmp("locked.html");
+  fs::remove_all(dir);
+  fs::remove(page);
+  REQUIRE(rrr_sim("run -q --set trajectory.duration=0.1 -o " + dir).status == 0);
+  const std::string manifest = slurp(dir + "/.rrr-sim");
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  REQUIRE(fd >= 0);
+  REQUIRE(::flock(fd, LOCK_EX | LOCK_NB) == 0);
+  Outcome o = rrr_sim("report " + dir + " -o " + page);
+  CHECK(o.status == 2);
+  CHECK(o.err.find(dir + ": another rrr-sim (process " + std::to_string(::getpid()) +
+                   ") is writing this folder; wait for it to end\n") != std::string::npos);
+  CHECK_FALSE(fs::exists(page));
+  // A summary.csv that cannot be read: refused for the lock, so it was never read.
+  std::ofstream(dir + "/summary.csv") << "controller,status\npd,\"unterminated\n";
+  o = rrr_sim("report " + dir);
+  INFO(o.err);
+  CHECK(o.status == 2);
+  CHECK(o.err.find("is writing this folder") != std::string::npos);
+  CHECK(o.err.find("summary.csv") == std::string::npos);
+  CHECK(slurp(dir + "/.rrr-sim") == manifest);
+  CHECK_FALSE(fs::exists(dir + "/report.html"));
+  ::close(fd);
+  // Released: now the folder is read, and its bad file named.
+  o = rrr_sim("report " + dir);
+  CHECK(o.status == 2);
+  CHECK(o.err.find("summary.csv") != std::string::npos);
+  CHECK(slurp(dir + "/.rrr-sim") == manifest);
+}
+
+TEST_CASE("report of a --pareto point: into it refused, naming its Pareto folder; -o elsewhere",
+          "[report][cli]") {
+  // P/pareto/k has no manifest: P's lists it. A page inside it is P's to list, so report
+  // refuses and says what to do; both ways it names work. Read elsewhere, it is read under
+  // P's lock, which the Pareto run holds while it writes the point.
+  const std::string front = tmp("front"), point = front + "/pareto/0", page = tmp("point.html");
+  fs::remove_all(front);
+  fs::remove(page);
+  REQUIRE(rrr_sim("tune -q -o " + front +
+                  " --set trajectory.duration=0.2 --population 4 --generations 1 --pareto 2")
+              .status == 0);
+  const std::string manifest = slurp(front + "/.rrr-sim");
+  Outcome o = rrr_sim("report " + point);
+  CHECK(o.status == 2);
+  CHECK(o.err == "error: " + point + ": inside the pareto folder " + front +
+                     " (its .rrr-sim manifest lists it; " + point +
+                     " has none of its own): report the whole folder with `rrr-sim report " +
+                     front + "`, or this one alone with -o outside " + front + "\n");
+  CHECK(slurp(front + "/.rrr-sim") == manifest);
+  CHECK_FALSE(fs::exists(point + "/report.html"));
+  const int fd = ::open(front.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  REQUIRE(fd >= 0);
+  REQUIRE(::flock(fd, LOCK_EX | LOCK_NB) == 0);
+  o = rrr_sim("report " + point + " -o " + page);
+  CHECK(o.status == 2);
+  CHECK(o.err.find(front + ": another rrr-sim") != std::string::npos);
+  CHECK_FALSE(fs::exists(page));
+  ::close(fd);
+  o = rrr_sim("report " + point + " -o " + page);
+  INFO(o.err);
+  CHECK(o.status == 0);
+  CHECK(rrr::is_report_page(page));
+  CHECK(rrr_sim("report " + front).status == 0);
+  CHECK(rrr::is_report_page(front + "/report.html"));
 }
 
 TEST_CASE("report -o: a user's file is refused, an earlier page replaced", "[report][cli]") {

@@ -76,6 +76,32 @@ TEST_CASE("plot.py draws every figure of a run and a tune as PNG and SVG", "[scr
   CHECK(sh(kScripts + "/plot.py " + tmp("nothing") + " 2>/dev/null") != 0);
 }
 
+TEST_CASE("plot.py of a --pareto point: into it refused, naming its Pareto folder", "[scripts]") {
+  if (sh("/usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null") != 0) {
+    rrr::test::missing_peer(
+        "python3-matplotlib not installed: plots not checked (scripts/setup.sh --test)");
+    return;
+  }
+  // P/pareto/k has no manifest of its own (P's lists it): its plots/ would be P's to list.
+  const std::string front = tmp("point-front"), point = front + "/pareto/0";
+  fs::remove_all(front);
+  REQUIRE(sh(kBin + " tune -q -o " + front +
+             " --set trajectory.duration=0.2 --population 4 --generations 1 --pareto 2") == 0);
+  const std::string manifest = rrr::test::slurp(front + "/.rrr-sim");
+  CHECK(sh(kScripts + "/plot.py " + point + " --rrr-sim " + kBin + " 2>" + front + ".err") == 2);
+  CHECK(rrr::test::slurp(front + ".err") ==
+        "error: " + point + ": inside the pareto folder " + front + " (its .rrr-sim manifest " +
+            "lists it; " + point + " has none of its own): plot the whole folder with " +
+            "scripts/plot.py " + front + ", or this one alone with --out outside " + front + "\n");
+  CHECK(rrr::test::slurp(front + "/.rrr-sim") == manifest);
+  CHECK_FALSE(fs::exists(point + "/plots"));
+  // Both ways it names work.
+  CHECK(sh(kScripts + "/plot.py " + point + " --rrr-sim " + kBin + " --out " + front +
+           "-plots > /dev/null") == 0);
+  CHECK(fs::exists(front + "-plots/convergence.png"));
+  CHECK(sh(kScripts + "/plot.py " + front + " --rrr-sim " + kBin + " > /dev/null") == 0);
+}
+
 TEST_CASE("plot.py on a tune that found nothing says so, without a traceback", "[scripts]") {
   if (sh("/usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null") != 0) {
     rrr::test::missing_peer(

@@ -28,13 +28,16 @@ class OutputFolder {
   OutputFolder(OutputFolder&&) noexcept;
   OutputFolder& operator=(OutputFolder&&) noexcept;
   ~OutputFolder();
+  /// Adds the entries lock_to_read checked to the manifest (nothing if none).
+  void add_reserved();
   struct State;
 
  private:
   friend OutputFolder prepare_output_dir(const std::string&, const std::string&, bool,
                                          const std::vector<std::string>&,
                                          const std::vector<std::string>&);
-  friend OutputFolder add_to_manifest(const std::string&, const std::vector<std::string>&);
+  friend OutputFolder lock_to_read(const std::string&, const std::vector<std::string>&,
+                                   const std::string&);
   std::unique_ptr<State> state_;
 };
 
@@ -59,6 +62,16 @@ OutputFolder prepare_output_dir(const std::string& dir, const std::string& comma
 /// holds it, or an entry (or a folder on its path) exists without being listed: a file of the
 /// user's is never replaced. Write the files while the returned folder lives.
 OutputFolder add_to_manifest(const std::string& dir, const std::vector<std::string>& entries);
+
+/// For a reader of a finished folder (`rrr-sim report`): locks dir, so that no command writes
+/// it while it is read (a --pareto point's P/pareto/k, which has no manifest of its own: P's
+/// lock, which the Pareto run holds while it writes the point), or throws OutputError when
+/// another process holds it. With entries to add later, checks them as add_to_manifest does
+/// (a folder an enclosing manifest lists is refused with enclosed_advice: its files are that
+/// folder's) and writes nothing: add_reserved() lists them, once the reading is done, so that a
+/// refused reader has touched nothing.
+OutputFolder lock_to_read(const std::string& dir, const std::vector<std::string>& entries = {},
+                          const std::string& enclosed_advice = "");
 
 /// Adds path (and the folders on its way) to the manifest of the folder this process holds
 /// that contains it, before path is created; nothing when no held folder contains it (a
