@@ -613,16 +613,32 @@ TEST_CASE("An interrupted tune marks its tuned summary rows incomplete", "[tunin
 
 TEST_CASE("A second stop request ends a tune at once with 128 + the signal",
           "[tuning][faults][cli]") {
-  // A long tune; the first SIGINT asks for a stop at the generation's end, the second one
-  // must not wait for it.
+  // The first SIGINT asks for a stop at the generation's end, the second one must not wait
+  // for it, and must remove the temporary being written. So that one is being written when
+  // it comes, the checkpoint's temporary checkpoint.txt.tmp-PID is made a FIFO once the
+  // folder is accepted: writing it blocks (no reader) at the end of the next generation,
+  // as a slow disk would, with the temporary's name live. SIGKILL if it does not end.
   const std::string d = tmp("twice");
   const Outcome o =
       sh("(" + std::string(RRR_SIM_BINARY) +
-         " tune -q --population 400 --generations 5 --threads 1 -o " + d +
-         " & pid=$!; sleep 1; kill -INT $pid; sleep 0.3; kill -INT $pid; wait $pid; echo $? >&2)");
+         " tune -q --set trajectory.duration=0.6 --set simulation.output_dt=2e-3 --population 4 "
+         "--generations 100000 --threads 1 -o " +
+         d + " & pid=$!; n=0; while [ ! -e " + d +
+         "/history.csv ] && [ $n -lt 400 ]; do sleep 0.02; n=$((n+1)); done; "
+         "until mkfifo " +
+         d +
+         "/checkpoint.txt.tmp-$pid 2>/dev/null || [ $n -gt 800 ]; do sleep 0.01; n=$((n+1)); "
+         "done; sleep 1; kill -INT $pid; sleep 0.3; kill -INT $pid; n=0; "
+         "while kill -0 $pid 2>/dev/null && [ $n -lt 50 ]; do sleep 0.1; n=$((n+1)); done; "
+         "kill -KILL $pid 2>/dev/null; wait $pid; echo $? >&2)");
   INFO(o.err);
   CHECK(o.err.find("second stop request") != std::string::npos);
   CHECK(o.err.substr(o.err.rfind('\n', o.err.size() - 2) + 1) == "130\n");
+  REQUIRE(fs::exists(d + "/history.csv"));
+  for (const auto& e : fs::recursive_directory_iterator(d)) {
+    INFO(e.path());
+    CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);
+  }
 }
 
 TEST_CASE("tune's command-line faults name the flag and the rule, exit 2, write nothing",
