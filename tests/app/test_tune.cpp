@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -96,6 +97,75 @@ TEST_CASE("A tune interrupted and resumed equals an uninterrupted one", "[tuning
   Config other = short_case(1);
   other.controllers[0].kp = 11.0;
   CHECK_THROWS_WITH(tune(other, resume), Catch::Contains("different config"));
+}
+
+TEST_CASE("history.csv is appended, never rewritten; the checkpoint does not grow with it",
+          "[tuning]") {
+  // No quadratic I/O (issue 21, item 6): a generation appends its row to history.csv (the same
+  // file, its earlier bytes untouched) and rewrites only the checkpoint, which holds the
+  // population and where the history ends, not the history. Stopped after a few generations
+  // and resumed to the end: the stopped tune's history is a prefix of the whole, in the same
+  // inode at every generation, and the checkpoint is as long as it was.
+  const Config c = load_default_config({"trajectory.duration=0.3", "tuning.population=4",
+                                        "tuning.generations=30", "tuning.threads=1",
+                                        "simulation.output_dt=2e-3"});
+  TuneOptions t;
+  t.dir = dir("appended");
+  const std::string history = t.dir + "/history.csv", checkpoint = t.dir + "/checkpoint.txt";
+  auto inode = [](const std::string& path) {
+    struct stat st {};
+    return ::stat(path.c_str(), &st) == 0 ? st.st_ino : ino_t(0);
+  };
+  // The inode of history.csv once it exists, and whether it ever changed (watched each ms).
+  std::atomic<bool> stop{false}, done{false}, changed{false};
+  std::atomic<ino_t> first{0};
+  auto watch = [&](int stop_at_lines) {
+    return std::thread([&, stop_at_lines] {
+      for (int k = 0; k < 20000 && !done; ++k) {
+        const ino_t now = inode(history);
+        if (now != 0 && first == 0) first = now;
+        if (now != 0 && now != first) changed = true;
+        std::ifstream in(history);
+        int lines = 0;
+        for (std::string l; std::getline(in, l);) ++lines;
+        if (stop_at_lines > 0 && lines >= stop_at_lines) stop = true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      }
+    });
+  };
+  t.stop = &stop;
+  std::thread watcher = watch(4);  // the header and generations 0..2
+  const TuneOutcome cut = tune(c, t);
+  done = true;
+  watcher.join();
+  REQUIRE(cut.interrupted);
+  REQUIRE(cut.generations >= 2);
+  REQUIRE(cut.generations < 20);
+  const std::string before = slurp(history);
+  const auto checkpoint_bytes = fs::file_size(checkpoint);
+  const ino_t at_stop = inode(history);
+  CHECK(at_stop == first);
+
+  done = false;
+  stop = false;
+  t.resume = true;
+  watcher = watch(0);
+  const TuneOutcome rest = tune(c, t);
+  done = true;
+  watcher.join();
+  CHECK_FALSE(rest.interrupted);
+  const std::string after = slurp(history);
+  CHECK(after.size() > before.size());
+  CHECK(after.compare(0, before.size(), before) == 0);  // the earlier bytes, a prefix
+  CHECK(inode(history) == at_stop);
+  CHECK_FALSE(changed);
+  CHECK(rrr::read_csv(history).rows.size() == 31);  // generations 0..30
+  // The checkpoint of generation 30 is as long as the stopped one but for its hexadecimal
+  // numbers' digits (about 150 bytes either way here), though the history grew by more than
+  // ten rows of some 80 bytes.
+  const auto grown = after.size() - before.size();
+  CHECK(grown > 800);
+  CHECK(fs::file_size(checkpoint) < checkpoint_bytes + 300);
 }
 
 TEST_CASE("The tuned fuzzy PD beats the uniform LLFLC within the PD's torque", "[tuning]") {
