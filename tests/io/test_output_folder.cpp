@@ -3,7 +3,7 @@
 // or its own command's folder, whose .rrr-sim manifest lists everything in it; anything else
 // is refused (exit 2) with nothing touched. A corpus of folders where a name-based rule lost
 // the user's data, the lock between two writers, and a property test: random trees of user
-// files are never modified by run, tune, tune --pareto or plot.py.
+// files are never modified by run, tune, tune --pareto, report or plot.py.
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -16,6 +16,7 @@
 #include <string>
 
 #include "rrr/io/output_files.hpp"
+#include "support.hpp"
 #include "support/files.hpp"
 #include "support/process.hpp"
 
@@ -367,7 +368,13 @@ TEST_CASE("Output folder: random trees of user files are never modified by any c
                              {"pareto", kPareto},
                              {"pareto", kPareto + " --resume"},
                              {"empty", kPareto}};
-  if (plots) cases.push_back({"tune", "plot"});
+  // report adds its page to any of them (it checks only report.html, and reads only what the
+  // manifest lists); plot.py checks the whole folder, as run and tune do.
+  for (const char* folder : {"run", "tune", "pareto"}) cases.push_back({folder, "report"});
+  if (plots)
+    for (const char* folder : {"run", "tune", "pareto"}) cases.push_back({folder, "plot"});
+  else
+    missing_peer("python3-matplotlib not installed: plot.py's trees not checked");
   // Names a user may well give, rrr-sim's own among them.
   const std::vector<std::string> names = {"history.csv",
                                           "plots",
@@ -389,8 +396,9 @@ TEST_CASE("Output folder: random trees of user files are never modified by any c
   auto pick = [&](size_t n) {
     return size_t(std::uniform_int_distribution<size_t>(0, n - 1)(rng));
   };
-  const int trees = plots ? 3 : 4;
+  // plot.py imports matplotlib before it checks the folder (0.3 s a call): fewer of its trees.
   for (const Case& c : cases) {
+    const int trees = c.command == "plot" ? 2 : plots ? 3 : 4;
     for (int k = 0; k < trees; ++k) {
       const std::string dir = tmp("property-" + std::to_string(k));
       fs::copy(base + "/" + c.folder, dir, fs::copy_options::recursive);
@@ -402,7 +410,7 @@ TEST_CASE("Output folder: random trees of user files are never modified by any c
         for (const auto& [rel, kind] : snapshot(dir))
           if (kind == "folder") folders.push_back(dir + "/" + rel);
         std::string at = folders[pick(folders.size())] + "/" + names[pick(names.size())];
-        if (fs::exists(fs::symlink_status(at))) at += ".mine";
+        while (fs::exists(fs::symlink_status(at))) at += ".mine";
         switch (pick(4)) {
           case 0:
             write(at, "user " + std::to_string(e));
@@ -418,10 +426,31 @@ TEST_CASE("Output folder: random trees of user files are never modified by any c
             break;
         }
       }
+      INFO("tree " << k);
+      if (c.command == "report") {
+        // Written or refused, every user entry as it was; refused over a user's report.html
+        // (the base folders have none), and a refusal touches nothing.
+        auto before = snapshot(dir);
+        const Outcome o = rrr_sim("report " + dir);
+        INFO(c.folder << ": report " << dir << "\n--> " << o.err);
+        auto after = snapshot(dir);
+        if (before.count("report.html")) {
+          CHECK(o.status == 2);
+          CHECK(o.err.find("report.html") != std::string::npos);
+        }
+        CHECK((o.status == 0 || o.status == 2));
+        if (o.status == 0) {
+          CHECK(slurp(dir + "/.rrr-sim").find("\nreport.html\n") != std::string::npos);
+          CHECK(after.erase("report.html") == 1);
+          before.erase(".rrr-sim");
+          after.erase(".rrr-sim");
+        }
+        CHECK(after == before);
+        continue;
+      }
       const std::string command =
           c.command == "plot" ? RRR_SOURCE_DIR "/scripts/plot.py " + dir + " --rrr-sim " + bin()
                               : bin() + " " + c.command + " -o " + dir;
-      INFO("tree " << k);
       refused(command, dir, "error: ");
     }
   }
