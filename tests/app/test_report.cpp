@@ -193,7 +193,7 @@ TEST_CASE("report: summary.csv's quoted status stays one cell", "[report]") {
   CHECK(t.column("status") == 2);
 }
 
-TEST_CASE("report: the page is listed in the folder's manifest; a user's report.html is kept",
+TEST_CASE("report: the page is listed in the folder's manifest, a user's report.html is kept",
           "[report][cli]") {
   const std::string dir = tmp("manifest");
   REQUIRE(rrr_sim("run -q --set trajectory.duration=0.1 -o " + dir).status == 0);
@@ -236,7 +236,7 @@ TEST_CASE("report: a refused report leaves the folder as it was (manifest includ
   CHECK(!fs::exists(dir + "/report.html"));
 }
 
-TEST_CASE("report: the folder is locked before it is read; a writer holding it refuses it",
+TEST_CASE("report: the folder is locked before it is read, a writer holding it refuses it",
           "[report][cli]") {
   // A command writing the folder (here this process, holding its lock as a run does) could
   // end between the reading and the page: report takes the lock first, so it refuses before
@@ -271,7 +271,7 @@ TEST_CASE("report: the folder is locked before it is read; a writer holding it r
   CHECK(slurp(dir + "/.rrr-sim") == manifest);
 }
 
-TEST_CASE("report of a --pareto point: into it refused, naming its Pareto folder; -o elsewhere",
+TEST_CASE("report of a --pareto point: into it refused, naming its Pareto folder, -o elsewhere",
           "[report][cli]") {
   // P/pareto/k has no manifest: P's lists it. A page inside it is P's to list, so report
   // refuses and says what to do; both ways it names work. Read elsewhere, it is read under

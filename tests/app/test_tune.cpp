@@ -99,7 +99,7 @@ TEST_CASE("A tune interrupted and resumed equals an uninterrupted one", "[tuning
   CHECK_THROWS_WITH(tune(other, resume), Catch::Contains("different config"));
 }
 
-TEST_CASE("history.csv is appended, never rewritten; the checkpoint does not grow with it",
+TEST_CASE("history.csv is appended, never rewritten, the checkpoint does not grow with it",
           "[tuning]") {
   // No quadratic I/O (issue 21, item 6): a generation appends its row to history.csv (the same
   // file, its earlier bytes untouched) and rewrites only the checkpoint, which holds the

@@ -62,7 +62,7 @@ TEST_CASE("mpirun with 2 and 3 ranks tunes exactly as the threaded run", "[cli][
   }
 }
 
-TEST_CASE("Only a launched process loads Open MPI; a missing MPI module is an error",
+TEST_CASE("Only a launched process loads Open MPI, a missing MPI module is an error",
           "[cli][mpi]") {
 #ifndef RRR_HAVE_MPI
   rrr::test::missing_peer("built without MPI: the MPI module is not checked");

@@ -36,7 +36,7 @@ TEST_CASE("Bad configs are refused with file, line, column and key", "[config]")
   }
 }
 
-TEST_CASE("tune refuses a config whose tuned.yaml could not be loaded; a run accepts it",
+TEST_CASE("tune refuses a config whose tuned.yaml could not be loaded, a run accepts it",
           "[config]") {
   // The tuned controller's `<name>_tuned` (tuned.yaml): another controller's name, or too
   // long. A run (and so tuned.yaml itself, loaded by `run DIR/tuned.yaml` and by a Pareto
@@ -341,7 +341,7 @@ TEST_CASE("A command refuses every structural fault and no value fault of a part
   CHECK_FALSE(refused("manipulator:\n  working_modes: [1, 2, 1]\n", ConfigUse::Controllers));
 }
 
-TEST_CASE("A CSV with a byte-order mark loads; one end-time rule for waypoints and CSV",
+TEST_CASE("A CSV with a byte-order mark loads, one end-time rule for waypoints and CSV",
           "[config]") {
   const std::string poses =
       write_temp("bom.csv", "\xEF\xBB\xBFt,x,y,phi\n0,0.5,0.28,0\n1,0.52,0.3,0\n");

@@ -133,7 +133,7 @@ TEST_CASE("A run folder describes this run only", "[cli]") {
   CHECK(fs::exists(dir + "/p/trajectory.csv"));
 }
 
-TEST_CASE("A streamed temporary holds the writer's bytes; a failure leaves no temporary", "[io]") {
+TEST_CASE("A streamed temporary holds the writer's bytes, a failure leaves no temporary", "[io]") {
   const std::string path = tmp("streamed.csv");
   const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
   fs::remove(path);

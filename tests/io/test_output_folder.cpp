@@ -259,7 +259,7 @@ TEST_CASE("Output folder: a second writer is refused naming the first, never int
 }
 
 TEST_CASE(
-    "Output folder: a killed run's temporaries go, whatever their PID names now; a "
+    "Output folder: a killed run's temporaries go, whatever their PID names now, a "
     "user's of the same shape stay",
     "[cli][output]") {
   const std::string t = tmp("stale");

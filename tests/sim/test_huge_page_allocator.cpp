@@ -32,7 +32,7 @@ std::string huge_page_mode() {
 
 }  // namespace
 
-TEST_CASE("Large blocks are 2 MiB-aligned, zeroed, writable; small ones come from the heap",
+TEST_CASE("Large blocks are 2 MiB-aligned, zeroed, writable, small ones come from the heap",
           "[memory]") {
   HugePageAllocator<double> a;
   const size_t n = kHugePageThreshold / sizeof(double) + 1000;

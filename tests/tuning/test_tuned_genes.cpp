@@ -289,7 +289,7 @@ TEST_CASE("A tune of each layout interrupted and resumed equals an uninterrupted
   }
 }
 
-TEST_CASE("tuning.genes is a config key with its choices; a bad one is refused at its line",
+TEST_CASE("tuning.genes is a config key with its choices, a bad one is refused at its line",
           "[tuning][genes][config]") {
   const std::vector<std::pair<std::string, std::vector<std::string>>> choices = config_choices();
   bool found = false;
