@@ -339,9 +339,9 @@ TEST_CASE("plot.py without --rrr-sim and without a build beside it uses rrr-sim 
       << "#!/bin/sh\necho \"$*\" >> " << where << "/calls.txt\nexec " << kBin << " \"$@\"\n";
   fs::permissions(where + "/bin/rrr-sim", fs::perms::owner_all, fs::perm_options::add);
   REQUIRE(sh(kBin + " run -q -o " + run + " --set trajectory.duration=0.3 > /dev/null") == 0);
-  // Without it on PATH: a one-line error, no figures.
+  // Without it on PATH: a one-line error, exit 2 (as a missing Python module's), no figures.
   CHECK(sh("PATH=/usr/bin:/bin python3 " + where + "/scripts/plot.py " + run + " 2>/dev/null") ==
-        1);
+        2);
   CHECK_FALSE(fs::exists(where + "/calls.txt"));
   REQUIRE(sh("PATH=" + where + "/bin:/usr/bin:/bin python3 " + where + "/scripts/plot.py " + run +
              " > /dev/null") == 0);
