@@ -72,9 +72,10 @@ void setup_fis(CLI::App& app, Action& action) {
   add_set_option(*exp, ex->sets);
   exp->callback([ex, &action] {
     action = [ex] {
-      check_output_path(ex->output);
-      if (ex->format == "c")  // NAME.h too, before level 1's run
-        check_output_path(std::filesystem::path(ex->output).replace_extension(".h").string());
+      if (ex->format == "c")  // NAME.c and NAME.h, before level 1's run
+        checked_c_export_header(ex->output);
+      else
+        check_output_path(ex->output);
       Config c = load(ex->config, ex->sets, ConfigUse::Controllers);
       const ControllerConfig& k = fuzzy_controller(c, ex->controller);
       ExportFormat format = ExportFormat::Fis;

@@ -144,17 +144,8 @@ CController c_controller(const InferenceSystem& fis, const FuzzyScaling& scaling
 
 void write_c_controller(const std::string& c_path, const InferenceSystem& fis,
                         const FuzzyScaling& scaling, double torque_limit) {
-  const std::filesystem::path p(c_path);
-  if (p.extension() != ".c")
-    throw OutputError("-o " + c_path + ": the C export needs a file name DIR/NAME.c");
-  const std::string name = p.stem().string();
-  if (!is_c_identifier(name))
-    throw OutputError("-o " + c_path + ": NAME '" + name +
-                      "' must be a C identifier (letters, digits, _; not a keyword)");
-  // As the built-in's export (c_export.cpp): both files checked before either is written.
-  const std::string h_path = std::filesystem::path(p).replace_extension(".h").string();
-  check_output_path(h_path);
-  check_output_path(c_path);
+  const std::string h_path = checked_c_export_header(c_path);
+  const std::string name = std::filesystem::path(c_path).stem().string();
   const CController c = c_controller(fis, scaling, torque_limit, name);
   write_output_file(h_path, c.header);
   write_output_file(c_path, c.source);

@@ -24,6 +24,12 @@ class OutputError : public std::runtime_error {
 /// missing or read-only folder, a name too long for its temporary. "-" is standard output.
 void check_output_path(const std::string& path);
 
+/// Refuses (OutputError) to replace an existing regular file at path (through its links) whose
+/// first three lines (blanks and line breaks as one blank) do not hold `marker`: for outputs that
+/// name files the user did not (the C export's NAME.h beside NAME.c), so that rrr-sim replaces only
+/// what it wrote.
+void check_replaces_own_file(const std::string& path, const std::string& marker);
+
 /// Writes content to path.tmp-PID (fsync'ed, close checked), renames it to path and fsyncs
 /// the folder. Removes the temporary on every failure.
 void write_file_atomically(const std::string& path, const std::string& content);
