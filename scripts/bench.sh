@@ -87,7 +87,7 @@ PY
 }
 written 1000 >> "$out.tmp"
 written 2000 >> "$out.tmp"
-# Issue 11's figures: the start-up alone, a whole process of the paper's PD alone at rtol 1e-10,
+# The process figures: the start-up alone, a whole process of the paper's PD alone at rtol 1e-10,
 # and the simulation's own time per controller and per right-hand side, read from `run`'s
 # stderr ("NAME: S samples, R right-hand sides, X ms"; medians of the repeats).
 timeit "start-up: rrr-sim --version" $((repeats * 4)) $bin --version

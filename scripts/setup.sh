@@ -103,8 +103,13 @@ apt_get() {
 if ((${#missing[@]})); then
   sudo_cmd=(); [[ $(id -u) -ne 0 ]] && sudo_cmd=(sudo)
   echo "setup: missing Debian packages: ${missing[*]}" >&2
+  # apt-get update does not wait for the lists lock: should another apt take it between the
+  # wait and the call, apt-get fails at once; then wait again (until the deadline).
   wait_for_locks "${lists_dir%/}/lock"
-  apt_get update
+  until apt_get update; do
+    [[ -n $(lock_holder "${lists_dir%/}/lock") ]] || exit 1  # another failure: apt said why
+    wait_for_locks "${lists_dir%/}/lock"
+  done
   # What apt will do, before it does it: the packages above pull in others, may upgrade some.
   plan=$(apt-get install --simulate -q "${missing[@]}" 2>/dev/null || true)
   new=$(grep -c '^Inst [^ ]* (' <<<"$plan" || true)
@@ -112,7 +117,12 @@ if ((${#missing[@]})); then
   msg="setup: apt-get will install $new packages (these and what they need)"
   echo "$msg${upgrades:+ and upgrade$upgrades}" >&2
   wait_for_locks "${dpkg_locks[@]}" "${archives_dir%/}/lock"
-  apt_get install -y "${missing[@]}"
+  # dpkg's locks are waited for by apt-get itself (DPkg::Lock::Timeout), the download cache's
+  # not: the same retry.
+  until apt_get install -y "${missing[@]}"; do
+    [[ -n $(lock_holder "${archives_dir%/}/lock") ]] || exit 1
+    wait_for_locks "${dpkg_locks[@]}" "${archives_dir%/}/lock"
+  done
 fi
 ((build)) || exit 0
 
