@@ -173,7 +173,9 @@ if [[ -f $table ]]; then
   mv "$table" "$dir/sweep.csv"
   where="table $dir/sweep.csv"
 fi
-echo "sweep: $total cases: $completed completed, $stopped stopped early, $refused refused; $where" >&2
+noun=cases
+if ((total == 1)); then noun=case; fi
+echo "sweep: $total $noun: $completed completed, $stopped stopped early, $refused refused; $where" >&2
 # 2 when a case was refused (a bad config or value), else 1 when one stopped early.
 if ((refused > 0)); then
   exit 2

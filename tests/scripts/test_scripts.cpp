@@ -421,7 +421,11 @@ TEST_CASE("sweep.sh writes only into its own folder and replaces only its own fi
   CHECK(names_in(mine) == std::vector<std::string>{"cases.txt", "sweep.csv"});
   // A missing folder becomes the sweep's own (a manifest of command sweep) ...
   const std::string own = where + "/own";
-  REQUIRE(sh(sweep + " -o " + own + " '8' '1' -- --set trajectory.duration=0.3 2>/dev/null") == 0);
+  REQUIRE(sh(sweep + " -o " + own + " '8' '1' -- --set trajectory.duration=0.3 2>" + where +
+             "/own.err") == 0);
+  CHECK(rrr::test::slurp(where + "/own.err")
+            .find("sweep: 1 case: 1 completed, 0 stopped early, 0 refused; table ") !=
+        std::string::npos);  // one case, not "1 cases"
   CHECK(rrr::test::slurp(own + "/.rrr-sim").rfind("rrr-sim manifest 1\ncommand sweep\n", 0) == 0);
   REQUIRE(fs::exists(own + "/sweep.csv"));
   // ... where a sweep of a broken config refuses every case (exit 2, counted) and leaves no
