@@ -140,12 +140,43 @@ class ResultFolder:
         fail(f"{self.path}: the output folder holds {rel}, which rrr-sim did not write (its "
              f"{MANIFEST} manifest does not list it); move it away or give --out elsewhere")
 
+    def check_out(self, rel):
+        """Inside the result, --out (rel, "." for the result itself) must be missing, empty or
+        hold only figures plot.py wrote (and folders of them): a listed file that is not one
+        of its figures is rrr-sim's data (or report's page), and clear() would remove it.
+        Refuses (exit 2) naming the first such file in sorted order. check() has refused
+        whatever the manifest does not list, and symbolic links, already."""
+
+        manifest = os.path.normpath(os.path.join(self.path, MANIFEST))
+
+        def first_other(full):
+            for name in sorted(os.listdir(full)):
+                path = os.path.join(full, name)
+                if os.path.isdir(path) and not os.path.islink(path):
+                    found = first_other(path)
+                    if found:
+                        return found
+                elif path != manifest and not is_figure(name):
+                    return path
+            return None
+
+        top = os.path.normpath(os.path.join(self.path, rel))
+        if not os.path.isdir(top):
+            return
+        found = first_other(top)
+        if found:
+            fail(f"{top}: --out holds {found}, which plot.py did not write (not one of its "
+                 f"figures): inside {self.path} plot.py writes only into a missing or empty "
+                 "folder or one of its own figures; choose another --out")
+
     def clear(self, rel_folder=""):
-        """Removes the listed files under rel_folder (an earlier plot.py's; "": the whole
-        folder's), never a link."""
+        """Removes the listed figures under rel_folder (an earlier plot.py's; "": the whole
+        folder's): only figure files plot.py writes (is_figure), never a link, never a file of
+        rrr-sim's."""
         prefix = rel_folder + "/" if rel_folder else ""
         for e in sorted(self.entries, reverse=True):
-            if not e.startswith(prefix) or e.endswith("/") or e.startswith("writer "):
+            if (not e.startswith(prefix) or e.endswith("/") or e.startswith("writer ") or
+                    not is_figure(os.path.basename(e))):
                 continue
             full = os.path.join(self.path, e)
             if os.path.isfile(full) and not os.path.islink(full):
@@ -169,6 +200,23 @@ class ResultFolder:
             f.flush()
             os.fsync(f.fileno())
         os.rename(tmp, manifest)
+
+
+# The figures plot.py writes (save(), animate()), by name: `rrr-sim` writes no .png, .svg,
+# .gif or .mp4 (its files are CSV, YAML, JSON, text and report.html), so that a file the
+# result's manifest lists is plot.py's when its name is one of these. The manifest lists both
+# alike: this is how clear() and check_out() tell plot.py's figures from rrr-sim's data.
+FIGURES = ("fig5_paths", "fig6_torques", "manipulator", "fis_surface", "workspace",
+           "convergence", "pareto", "animation_first", "animation_last")
+
+
+def is_figure(name):
+    """Whether a file's name is one of plot.py's figures (FIGURES)."""
+    stem, ext = os.path.splitext(name)
+    if name in ("animation.gif", "animation.mp4"):
+        return True
+    return ext in (".png", ".svg") and (stem in FIGURES or
+                                        stem.startswith(("fis_surface_", "fis_sets_")))
 
 
 def enclosing_folder(path):
@@ -759,11 +807,13 @@ def main():
     here = os.path.dirname(os.path.abspath(__file__))
     p.add_argument("--rrr-sim", help="the rrr-sim program (default: ../build/rrr-sim beside "
                    "this script, else rrr-sim on PATH)")
-    p.add_argument("--out", help="where to write the figures (default: RESULT/plots). Outside "
-                   "RESULT: a missing or empty folder, which gets its own .rrr-sim manifest "
-                   "(command plot) listing each figure, or one plot.py wrote before, whose "
-                   "listed figures it replaces; a folder holding anything else is refused "
-                   "(exit 2): plot.py never replaces a file it did not write")
+    p.add_argument("--out", help="where to write the figures (default: RESULT/plots). Inside "
+                   "RESULT: a missing or empty folder or one holding only plot.py's figures "
+                   "(never RESULT itself or a folder of rrr-sim's files). Outside RESULT: a "
+                   "missing or empty folder, which gets its own .rrr-sim manifest (command "
+                   "plot) listing each figure, or one plot.py wrote before, whose listed "
+                   "figures it replaces; a folder holding anything else is refused (exit 2): "
+                   "plot.py never replaces a file it did not write")
     p.add_argument("--animate", action="store_true",
                    help="also animation.gif (and animation.mp4 where ffmpeg is installed)")
     p.add_argument("--fps", type=int, default=ANIMATION_FPS,
@@ -801,11 +851,13 @@ def main():
         # Into the result folder: only into what its manifest lists, and listed first; the
         # figures' paths taken inside it, so that the manifest lists them as they lie there.
         out = os.path.normpath(os.path.join(a.result, rel))
+        # --out there only a missing or empty folder or one of plot.py's own figures: never
+        # rrr-sim's data (RESULT itself, RESULT/pd, P/pareto), which clear() would remove.
         FOLDER = ResultFolder(a.result)
         FOLDER.check()
-        if rel != ".":
-            FOLDER.clear(rel)
-            FOLDER.declare(rel + "/")
+        FOLDER.check_out(rel)
+        FOLDER.clear(rel)
+        FOLDER.declare(rel + "/")
     try:
         os.makedirs(out, exist_ok=True)
     except OSError as e:

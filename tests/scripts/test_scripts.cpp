@@ -161,7 +161,78 @@ std::vector<std::string> names_in(const std::string& dir) {
   std::sort(names.begin(), names.end());
   return names;
 }
+
+/// Everything under root, never following a link: path -> kind and bytes (or link target).
+std::map<std::string, std::string> snapshot(const std::string& root) {
+  std::map<std::string, std::string> out;
+  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
+       ++it) {
+    const std::string rel = fs::relative(it->path(), root).generic_string();
+    const fs::file_status st = it->symlink_status();
+    if (fs::is_symlink(st))
+      out[rel] = "link " + fs::read_symlink(it->path()).string();
+    else if (fs::is_directory(st))
+      out[rel] = "folder";
+    else
+      out[rel] = "file " + rrr::test::slurp(it->path().string());
+  }
+  return out;
+}
+
+/// command refuses: exit 2, one line (no traceback) holding `says`, dir as it was.
+void refused(const std::string& command, const std::string& dir, const std::string& says) {
+  const auto before = snapshot(dir);
+  const std::string err = dir + ".err";
+  const int status = sh(command + " > /dev/null 2>" + err);
+  const std::string said = rrr::test::slurp(err);
+  INFO(command);
+  INFO(said);
+  CHECK(status == 2);
+  CHECK(said.find(says) != std::string::npos);
+  CHECK(said.find("Traceback") == std::string::npos);
+  CHECK(std::count(said.begin(), said.end(), '\n') == 1);
+  CHECK(snapshot(dir) == before);
+}
+
+bool have_matplotlib() {
+  if (sh("/usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null") == 0) return true;
+  rrr::test::missing_peer(
+      "python3-matplotlib not installed: plots not checked (scripts/setup.sh --test)");
+  return false;
+}
 }  // namespace
+
+TEST_CASE("plot.py --out inside the result: only a missing or empty folder or one of its figures",
+          "[scripts]") {
+  if (!have_matplotlib()) return;
+  // clear() removed every listed file under --out: --out RUN/pd deleted pd's trajectory and
+  // torques, --out P/pareto every point's checkpoint, history, summary and tuned.yaml.
+  const std::string where = tmp("inside"), run = where + "/run", front = where + "/front";
+  fs::create_directories(where);
+  REQUIRE(sh(kBin + " run -q -o " + run + " --set trajectory.duration=0.3 > /dev/null") == 0);
+  REQUIRE(sh(kBin + " tune -q -o " + front +
+             " --set trajectory.duration=0.2 --population 4 --generations 1 --pareto 2") == 0);
+  const std::string plot_run = kScripts + "/plot.py " + run + " --rrr-sim " + kBin + " --out ";
+  const std::string plot_front = kScripts + "/plot.py " + front + " --rrr-sim " + kBin + " --out ";
+  refused(plot_run + run + "/pd", run,
+          "--out holds " + run + "/pd/torques.csv, which plot.py did not write");
+  refused(plot_run + run + "/fuzzy_pd/", run, "holds " + run + "/fuzzy_pd/torques.csv");
+  refused(plot_run + run, run, "holds " + run + "/config.yaml");
+  refused(plot_run + run + "/.", run, "holds " + run + "/config.yaml");
+  refused(plot_front + front + "/pareto", front, "holds " + front + "/pareto/0/checkpoint.txt");
+  refused(plot_front + front + "/pareto/1", front, "holds " + front + "/pareto/1/checkpoint.txt");
+  // A page of rrr-sim report's among the figures: refused too, the page kept.
+  REQUIRE(sh(kScripts + "/plot.py " + run + " --rrr-sim " + kBin + " > /dev/null") == 0);
+  REQUIRE(sh(kBin + " report " + run + " -o " + run + "/plots/report.html > /dev/null") == 0);
+  refused(plot_run + run + "/plots", run, "holds " + run + "/plots/report.html");
+  // A missing folder inside, and later the same folder of plot.py's own figures: accepted,
+  // listed in the result's manifest.
+  REQUIRE(sh(plot_front + front + "/figs > /dev/null") == 0);
+  CHECK(rrr::test::slurp(front + "/.rrr-sim").find("\nfigs/pareto.png\n") != std::string::npos);
+  REQUIRE(sh(plot_front + front + "/figs > /dev/null") == 0);
+  CHECK(png_size(front + "/figs/pareto.png").first > 0);
+  CHECK(fs::exists(front + "/pareto/0/checkpoint.txt"));
+}
 
 TEST_CASE("plot.py --out outside the result replaces only the figures it wrote", "[scripts]") {
   if (sh("/usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null") != 0) {
