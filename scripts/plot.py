@@ -75,12 +75,7 @@ class ResultFolder:
 
     def __init__(self, path, own=False):
         self.path = path
-        self.fd = os.open(path, os.O_RDONLY | os.O_DIRECTORY)
-        try:
-            fcntl.flock(self.fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            holder = lock_holder(self.fd)
-            fail(f"{path}: another rrr-sim{holder} is writing this folder; wait for it to end")
+        self.fd = lock(path)
         manifest = os.path.join(path, MANIFEST)
         if own and not os.path.lexists(manifest):
             present = sorted(os.listdir(path))
@@ -248,6 +243,42 @@ def fail(message):
     """A refusal: one line, exit 2, as rrr-sim's."""
     print(f"error: {message}", file=sys.stderr)
     sys.exit(2)
+
+
+LOCKS = {}  # (device, inode) -> the descriptor of each folder this process holds locked
+
+
+def lock(path):
+    """Locks the folder path as rrr-sim does (an exclusive flock of the folder itself, held
+    until plot.py ends), or refuses at once naming the process that holds it (exit 2)."""
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_DIRECTORY)
+    except OSError as e:
+        fail(f"{path}: cannot open the folder ({e.strerror})")
+    st = os.fstat(fd)
+    if (st.st_dev, st.st_ino) in LOCKS:  # held already (a result's and its --out)
+        os.close(fd)
+        return LOCKS[(st.st_dev, st.st_ino)]
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        fail(f"{path}: another rrr-sim{lock_holder(fd)} is writing this folder; wait for it to "
+             "end")
+    except OSError as e:
+        fail(f"{path}: cannot lock the folder ({e.strerror})")
+    LOCKS[(st.st_dev, st.st_ino)] = fd
+    return fd
+
+
+def lock_to_read(path):
+    """Locks the result folder read with --out outside it, as `rrr-sim report` does
+    (lock_to_read): the folder's own lock, or, for a --pareto point P/pareto/k (no manifest
+    of its own, P's lists it), P's, under which the Pareto run writes it. A folder without a
+    manifest (an older version's) is locked and read as it is."""
+    enclosing = None
+    if not os.path.lexists(os.path.join(path, MANIFEST)):
+        enclosing = enclosing_folder(path)
+    lock(enclosing[0] if enclosing else path)
 
 
 def lock_holder(fd):
@@ -830,13 +861,6 @@ def main():
     out = a.out or os.path.join(a.result, "plots")
     if not os.path.isdir(a.result):
         fail(f"{a.result}: not a folder")
-    kinds = [os.path.exists(os.path.join(a.result, f))
-             for f in ("summary.json", "history.csv", "pareto.csv")]
-    if not any(kinds):  # before anything is written
-        fail(f"{a.result}: neither a run folder (summary.json) nor a tune folder "
-             "(history.csv)")
-    if kinds[1]:
-        need("yaml")  # the tune's objective, the convergence plot's axis
     if os.path.lexists(out) and not os.path.isdir(out):
         fail(f"{out}: --out is not a folder")
     # Inside the result as written (RESULT/plots, even when plots is a link to elsewhere, which
@@ -847,13 +871,25 @@ def main():
         r = os.path.relpath(where, base)
         if rel is None and r != ".." and not r.startswith("../"):
             rel = r
+    # The result locked before anything in it is read, and held until plot.py ends: a command
+    # writing it meanwhile (a run ending) would give figures of mixed data.
+    if rel is not None:
+        FOLDER = ResultFolder(a.result)
+    else:
+        lock_to_read(a.result)
+    kinds = [os.path.exists(os.path.join(a.result, f))
+             for f in ("summary.json", "history.csv", "pareto.csv")]
+    if not any(kinds):  # before anything is written
+        fail(f"{a.result}: neither a run folder (summary.json) nor a tune folder "
+             "(history.csv)")
+    if kinds[1]:
+        need("yaml")  # the tune's objective, the convergence plot's axis
     if rel is not None:
         # Into the result folder: only into what its manifest lists, and listed first; the
         # figures' paths taken inside it, so that the manifest lists them as they lie there.
-        out = os.path.normpath(os.path.join(a.result, rel))
         # --out there only a missing or empty folder or one of plot.py's own figures: never
         # rrr-sim's data (RESULT itself, RESULT/pd, P/pareto), which clear() would remove.
-        FOLDER = ResultFolder(a.result)
+        out = os.path.normpath(os.path.join(a.result, rel))
         FOLDER.check()
         FOLDER.check_out(rel)
         FOLDER.clear(rel)

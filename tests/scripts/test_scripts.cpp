@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The scripts a user runs around rrr-sim: plots (headless) and the batch sweep.
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -232,6 +235,43 @@ TEST_CASE("plot.py --out inside the result: only a missing or empty folder or on
   REQUIRE(sh(plot_front + front + "/figs > /dev/null") == 0);
   CHECK(png_size(front + "/figs/pareto.png").first > 0);
   CHECK(fs::exists(front + "/pareto/0/checkpoint.txt"));
+}
+
+TEST_CASE("plot.py reads the result under its lock: held by another it refuses at once naming it",
+          "[scripts]") {
+  if (!have_matplotlib()) return;
+  // With --out outside the result plot.py locked only --out: a run ending meanwhile gave mixed
+  // data or a traceback. It takes the result's lock as rrr-sim report does, and a --pareto
+  // point's P/pareto/k is read under P's lock (under which the Pareto run writes it).
+  const std::string where = tmp("read-lock"), run = where + "/run", front = where + "/front";
+  fs::create_directories(where);
+  REQUIRE(sh(kBin + " run -q -o " + run + " --set trajectory.duration=0.3 > /dev/null") == 0);
+  REQUIRE(sh(kBin + " tune -q -o " + front +
+             " --set trajectory.duration=0.2 --population 4 --generations 1 --pareto 2") == 0);
+  const std::string point = front + "/pareto/0";
+  for (const auto& [read, locked] : {std::pair{run, run}, std::pair{point, front}}) {
+    INFO(read);
+    const int fd = ::open(locked.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    REQUIRE(fd >= 0);
+    REQUIRE(::flock(fd, LOCK_EX | LOCK_NB) == 0);  // as a run writing it holds it
+    const std::string message = "error: " + locked + ": another rrr-sim (process " +
+                                std::to_string(::getpid()) +
+                                ") is writing this folder; wait for it to end\n";
+    const auto start = std::chrono::steady_clock::now();
+    CHECK(sh(kScripts + "/plot.py " + read + " --rrr-sim " + kBin + " --out " + where + "/figs 2>" +
+             where + "/plot.err") == 2);
+    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));  // no waiting
+    CHECK(rrr::test::slurp(where + "/plot.err") == message);
+    CHECK_FALSE(fs::exists(where + "/figs"));
+    // rrr-sim report says the same.
+    CHECK(sh(kBin + " report " + read + " -o " + where + "/page.html 2>" + where + "/report.err") ==
+          2);
+    CHECK(rrr::test::slurp(where + "/report.err") == message);
+    ::close(fd);
+    REQUIRE(sh(kScripts + "/plot.py " + read + " --rrr-sim " + kBin + " --out " + where +
+               "/figs > /dev/null") == 0);
+    fs::remove_all(where + "/figs");
+  }
 }
 
 TEST_CASE("plot.py --out outside the result replaces only the figures it wrote", "[scripts]") {
