@@ -18,6 +18,7 @@ import fcntl
 import json
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -94,9 +95,8 @@ class ResultFolder:
                      f"scripts/plot.py {where}, or this one alone with --out outside {where}")
             fail(f"{path}: not a folder rrr-sim wrote (no {MANIFEST} manifest); give a run, "
                  "tune or pareto folder, or --out elsewhere")
-        with open(manifest) as f:
-            lines = f.read().splitlines()
-        if len(lines) < 2 or lines[0] != MANIFEST_HEADER or not lines[1].startswith("command "):
+        lines = manifest_lines(manifest)
+        if not is_manifest(lines):
             fail(f"{manifest}: not a manifest rrr-sim wrote")
         command = lines[1][len("command "):]
         if own and command != PLOT_COMMAND:
@@ -113,10 +113,16 @@ class ResultFolder:
         rrr-sim does (plot.py leaves temporaries to rrr-sim, which removes its own)."""
         writers = {e[len("writer "):] for e in self.entries if e.startswith("writer ")}
 
-        def own_temporary(rel):  # a listed NAME's, by one of the manifest's writers
+        def own_temporary(rel):
+            # A listed NAME's, by one of the manifest's writers, or a manifest's temporary
+            # that holds a whole manifest (written before its writer is recorded: its content
+            # is the proof), as rrr-sim's rule; any other file of that shape is the user's.
             name, _, pid = rel.rpartition(".tmp-")
-            return pid.isdigit() and ((name in self.entries and pid in writers) or
-                                      name == MANIFEST)
+            if not (PID.fullmatch(pid) and name):
+                return False
+            if name != MANIFEST:
+                return name in self.entries and pid in writers
+            return is_manifest(manifest_lines(os.path.join(self.path, rel)))
 
         for root, dirs, files in os.walk(self.path):
             dirs.sort()
@@ -195,6 +201,39 @@ class ResultFolder:
             f.flush()
             os.fsync(f.fileno())
         os.rename(tmp, manifest)
+
+
+PID = re.compile(r"[0-9]{1,10}")  # a process id as rrr-sim writes it: "writer PID", NAME.tmp-PID
+
+
+def manifest_lines(path):
+    """A manifest's lines as rrr-sim reads them (split at each newline alone); [] when the
+    file cannot be read as text."""
+    try:
+        with open(path, newline="") as f:
+            text = f.read()
+    except (OSError, UnicodeDecodeError):
+        return []
+    lines = text.split("\n")
+    return lines[:-1] if lines and lines[-1] == "" else lines
+
+
+def is_manifest(lines):
+    """Whether lines read as a manifest, by rrr-sim's rule (src/io/output_folder.cpp): the
+    header, `command` of a known command, then `writer PID` lines and plain relative paths."""
+    if len(lines) < 2 or lines[0] != MANIFEST_HEADER or not lines[1].startswith("command "):
+        return False
+    if lines[1][len("command "):] not in RESULT_COMMANDS + (PLOT_COMMAND, "sweep"):
+        return False
+    for line in lines[2:]:
+        if line.startswith("writer "):
+            if not PID.fullmatch(line[len("writer "):]):
+                return False
+            continue
+        parts = (line[:-1] if line.endswith("/") else line).split("/")
+        if line == MANIFEST or line.startswith("/") or any(p in ("", ".", "..") for p in parts):
+            return False
+    return True
 
 
 # The figures plot.py writes (save(), animate()), by name: `rrr-sim` writes no .png, .svg,

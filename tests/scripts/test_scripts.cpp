@@ -274,6 +274,30 @@ TEST_CASE("plot.py reads the result under its lock: held by another it refuses a
   }
 }
 
+TEST_CASE(
+    "plot.py takes a .rrr-sim.tmp-PID for its own only if it holds a manifest as rrr-sim does",
+    "[scripts]") {
+  if (!have_matplotlib()) return;
+  const std::string t = tmp("manifest-tmp");
+  REQUIRE(sh(kBin + " tune -q -o " + t +
+             " --set trajectory.duration=0.2 --population 4 --generations 1 > /dev/null") == 0);
+  const std::string plot = kScripts + "/plot.py " + t + " --rrr-sim " + kBin;
+  // A file of the user's of that shape, and one that reads as a manifest up to an entry
+  // outside the folder: not a manifest, refused and kept, as rrr-sim refuses them.
+  for (const std::string text : {"mine\n", "rrr-sim manifest 1\ncommand tune\n../escape\n",
+                                 "rrr-sim manifest 1\ncommand tune\nwriter me\n"}) {
+    INFO(text);
+    std::ofstream(t + "/.rrr-sim.tmp-7") << text;
+    refused(plot, t, "holds .rrr-sim.tmp-7");
+    CHECK(sh(kBin + " tune -q -o " + t +
+             " --set trajectory.duration=0.2 --population 4 --generations 1 2>/dev/null") == 2);
+  }
+  // A whole manifest: a killed writer's temporary, accepted (and left to rrr-sim to remove).
+  std::ofstream(t + "/.rrr-sim.tmp-7") << rrr::test::slurp(t + "/.rrr-sim");
+  CHECK(sh(plot + " > /dev/null") == 0);
+  CHECK(fs::exists(t + "/plots/convergence.png"));
+}
+
 TEST_CASE("plot.py --out outside the result replaces only the figures it wrote", "[scripts]") {
   if (sh("/usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null") != 0) {
     rrr::test::missing_peer(
