@@ -18,6 +18,7 @@ import fcntl
 import json
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -75,12 +76,7 @@ class ResultFolder:
 
     def __init__(self, path, own=False):
         self.path = path
-        self.fd = os.open(path, os.O_RDONLY | os.O_DIRECTORY)
-        try:
-            fcntl.flock(self.fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            holder = lock_holder(self.fd)
-            fail(f"{path}: another rrr-sim{holder} is writing this folder; wait for it to end")
+        self.fd = lock(path)
         manifest = os.path.join(path, MANIFEST)
         if own and not os.path.lexists(manifest):
             present = sorted(os.listdir(path))
@@ -99,9 +95,8 @@ class ResultFolder:
                      f"scripts/plot.py {where}, or this one alone with --out outside {where}")
             fail(f"{path}: not a folder rrr-sim wrote (no {MANIFEST} manifest); give a run, "
                  "tune or pareto folder, or --out elsewhere")
-        with open(manifest) as f:
-            lines = f.read().splitlines()
-        if len(lines) < 2 or lines[0] != MANIFEST_HEADER or not lines[1].startswith("command "):
+        lines = manifest_lines(manifest)
+        if not is_manifest(lines):
             fail(f"{manifest}: not a manifest rrr-sim wrote")
         command = lines[1][len("command "):]
         if own and command != PLOT_COMMAND:
@@ -118,10 +113,16 @@ class ResultFolder:
         rrr-sim does (plot.py leaves temporaries to rrr-sim, which removes its own)."""
         writers = {e[len("writer "):] for e in self.entries if e.startswith("writer ")}
 
-        def own_temporary(rel):  # a listed NAME's, by one of the manifest's writers
+        def own_temporary(rel):
+            # A listed NAME's, by one of the manifest's writers, or a manifest's temporary
+            # that holds a whole manifest (written before its writer is recorded: its content
+            # is the proof), as rrr-sim's rule; any other file of that shape is the user's.
             name, _, pid = rel.rpartition(".tmp-")
-            return pid.isdigit() and ((name in self.entries and pid in writers) or
-                                      name == MANIFEST)
+            if not (PID.fullmatch(pid) and name):
+                return False
+            if name != MANIFEST:
+                return name in self.entries and pid in writers
+            return is_manifest(manifest_lines(os.path.join(self.path, rel)))
 
         for root, dirs, files in os.walk(self.path):
             dirs.sort()
@@ -140,12 +141,43 @@ class ResultFolder:
         fail(f"{self.path}: the output folder holds {rel}, which rrr-sim did not write (its "
              f"{MANIFEST} manifest does not list it); move it away or give --out elsewhere")
 
+    def check_out(self, rel):
+        """Inside the result, --out (rel, "." for the result itself) must be missing, empty or
+        hold only figures plot.py wrote (and folders of them): a listed file that is not one
+        of its figures is rrr-sim's data (or report's page), and clear() would remove it.
+        Refuses (exit 2) naming the first such file in sorted order. check() has refused
+        whatever the manifest does not list, and symbolic links, already."""
+
+        manifest = os.path.normpath(os.path.join(self.path, MANIFEST))
+
+        def first_other(full):
+            for name in sorted(os.listdir(full)):
+                path = os.path.join(full, name)
+                if os.path.isdir(path) and not os.path.islink(path):
+                    found = first_other(path)
+                    if found:
+                        return found
+                elif path != manifest and not is_figure(name):
+                    return path
+            return None
+
+        top = os.path.normpath(os.path.join(self.path, rel))
+        if not os.path.isdir(top):
+            return
+        found = first_other(top)
+        if found:
+            fail(f"{top}: --out holds {found}, which plot.py did not write (not one of its "
+                 f"figures): inside {self.path} plot.py writes only into a missing or empty "
+                 "folder or one of its own figures; choose another --out")
+
     def clear(self, rel_folder=""):
-        """Removes the listed files under rel_folder (an earlier plot.py's; "": the whole
-        folder's), never a link."""
+        """Removes the listed figures under rel_folder (an earlier plot.py's; "": the whole
+        folder's): only figure files plot.py writes (is_figure), never a link, never a file of
+        rrr-sim's."""
         prefix = rel_folder + "/" if rel_folder else ""
         for e in sorted(self.entries, reverse=True):
-            if not e.startswith(prefix) or e.endswith("/") or e.startswith("writer "):
+            if (not e.startswith(prefix) or e.endswith("/") or e.startswith("writer ") or
+                    not is_figure(os.path.basename(e))):
                 continue
             full = os.path.join(self.path, e)
             if os.path.isfile(full) and not os.path.islink(full):
@@ -169,6 +201,56 @@ class ResultFolder:
             f.flush()
             os.fsync(f.fileno())
         os.rename(tmp, manifest)
+
+
+PID = re.compile(r"[0-9]{1,10}")  # a process id as rrr-sim writes it: "writer PID", NAME.tmp-PID
+
+
+def manifest_lines(path):
+    """A manifest's lines as rrr-sim reads them (split at each newline alone); [] when the
+    file cannot be read as text."""
+    try:
+        with open(path, newline="") as f:
+            text = f.read()
+    except (OSError, UnicodeDecodeError):
+        return []
+    lines = text.split("\n")
+    return lines[:-1] if lines and lines[-1] == "" else lines
+
+
+def is_manifest(lines):
+    """Whether lines read as a manifest, by rrr-sim's rule (src/io/output_folder.cpp): the
+    header, `command` of a known command, then `writer PID` lines and plain relative paths."""
+    if len(lines) < 2 or lines[0] != MANIFEST_HEADER or not lines[1].startswith("command "):
+        return False
+    if lines[1][len("command "):] not in RESULT_COMMANDS + (PLOT_COMMAND, "sweep"):
+        return False
+    for line in lines[2:]:
+        if line.startswith("writer "):
+            if not PID.fullmatch(line[len("writer "):]):
+                return False
+            continue
+        parts = (line[:-1] if line.endswith("/") else line).split("/")
+        if line == MANIFEST or line.startswith("/") or any(p in ("", ".", "..") for p in parts):
+            return False
+    return True
+
+
+# The figures plot.py writes (save(), animate()), by name: `rrr-sim` writes no .png, .svg,
+# .gif or .mp4 (its files are CSV, YAML, JSON, text and report.html), so that a file the
+# result's manifest lists is plot.py's when its name is one of these. The manifest lists both
+# alike: this is how clear() and check_out() tell plot.py's figures from rrr-sim's data.
+FIGURES = ("fig5_paths", "fig6_torques", "manipulator", "fis_surface", "workspace",
+           "convergence", "pareto", "animation_first", "animation_last")
+
+
+def is_figure(name):
+    """Whether a file's name is one of plot.py's figures (FIGURES)."""
+    stem, ext = os.path.splitext(name)
+    if name in ("animation.gif", "animation.mp4"):
+        return True
+    return ext in (".png", ".svg") and (stem in FIGURES or
+                                        stem.startswith(("fis_surface_", "fis_sets_")))
 
 
 def enclosing_folder(path):
@@ -200,6 +282,42 @@ def fail(message):
     """A refusal: one line, exit 2, as rrr-sim's."""
     print(f"error: {message}", file=sys.stderr)
     sys.exit(2)
+
+
+LOCKS = {}  # (device, inode) -> the descriptor of each folder this process holds locked
+
+
+def lock(path):
+    """Locks the folder path as rrr-sim does (an exclusive flock of the folder itself, held
+    until plot.py ends), or refuses at once naming the process that holds it (exit 2)."""
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_DIRECTORY)
+    except OSError as e:
+        fail(f"{path}: cannot open the folder ({e.strerror})")
+    st = os.fstat(fd)
+    if (st.st_dev, st.st_ino) in LOCKS:  # held already (a result's and its --out)
+        os.close(fd)
+        return LOCKS[(st.st_dev, st.st_ino)]
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        fail(f"{path}: another rrr-sim{lock_holder(fd)} is writing this folder; wait for it to "
+             "end")
+    except OSError as e:
+        fail(f"{path}: cannot lock the folder ({e.strerror})")
+    LOCKS[(st.st_dev, st.st_ino)] = fd
+    return fd
+
+
+def lock_to_read(path):
+    """Locks the result folder read with --out outside it, as `rrr-sim report` does
+    (lock_to_read): the folder's own lock, or, for a --pareto point P/pareto/k (no manifest
+    of its own, P's lists it), P's, under which the Pareto run writes it. A folder without a
+    manifest (an older version's) is locked and read as it is."""
+    enclosing = None
+    if not os.path.lexists(os.path.join(path, MANIFEST)):
+        enclosing = enclosing_folder(path)
+    lock(enclosing[0] if enclosing else path)
 
 
 def lock_holder(fd):
@@ -759,11 +877,13 @@ def main():
     here = os.path.dirname(os.path.abspath(__file__))
     p.add_argument("--rrr-sim", help="the rrr-sim program (default: ../build/rrr-sim beside "
                    "this script, else rrr-sim on PATH)")
-    p.add_argument("--out", help="where to write the figures (default: RESULT/plots). Outside "
-                   "RESULT: a missing or empty folder, which gets its own .rrr-sim manifest "
-                   "(command plot) listing each figure, or one plot.py wrote before, whose "
-                   "listed figures it replaces; a folder holding anything else is refused "
-                   "(exit 2): plot.py never replaces a file it did not write")
+    p.add_argument("--out", help="where to write the figures (default: RESULT/plots). Inside "
+                   "RESULT: a missing or empty folder or one holding only plot.py's figures "
+                   "(never RESULT itself or a folder of rrr-sim's files). Outside RESULT: a "
+                   "missing or empty folder, which gets its own .rrr-sim manifest (command "
+                   "plot) listing each figure, or one plot.py wrote before, whose listed "
+                   "figures it replaces; a folder holding anything else is refused (exit 2): "
+                   "plot.py never replaces a file it did not write")
     p.add_argument("--animate", action="store_true",
                    help="also animation.gif (and animation.mp4 where ffmpeg is installed)")
     p.add_argument("--fps", type=int, default=ANIMATION_FPS,
@@ -780,13 +900,6 @@ def main():
     out = a.out or os.path.join(a.result, "plots")
     if not os.path.isdir(a.result):
         fail(f"{a.result}: not a folder")
-    kinds = [os.path.exists(os.path.join(a.result, f))
-             for f in ("summary.json", "history.csv", "pareto.csv")]
-    if not any(kinds):  # before anything is written
-        fail(f"{a.result}: neither a run folder (summary.json) nor a tune folder "
-             "(history.csv)")
-    if kinds[1]:
-        need("yaml")  # the tune's objective, the convergence plot's axis
     if os.path.lexists(out) and not os.path.isdir(out):
         fail(f"{out}: --out is not a folder")
     # Inside the result as written (RESULT/plots, even when plots is a link to elsewhere, which
@@ -797,15 +910,29 @@ def main():
         r = os.path.relpath(where, base)
         if rel is None and r != ".." and not r.startswith("../"):
             rel = r
+    # The result locked before anything in it is read, and held until plot.py ends: a command
+    # writing it meanwhile (a run ending) would give figures of mixed data.
+    if rel is not None:
+        FOLDER = ResultFolder(a.result)
+    else:
+        lock_to_read(a.result)
+    kinds = [os.path.exists(os.path.join(a.result, f))
+             for f in ("summary.json", "history.csv", "pareto.csv")]
+    if not any(kinds):  # before anything is written
+        fail(f"{a.result}: neither a run folder (summary.json) nor a tune folder "
+             "(history.csv)")
+    if kinds[1]:
+        need("yaml")  # the tune's objective, the convergence plot's axis
     if rel is not None:
         # Into the result folder: only into what its manifest lists, and listed first; the
         # figures' paths taken inside it, so that the manifest lists them as they lie there.
+        # --out there only a missing or empty folder or one of plot.py's own figures: never
+        # rrr-sim's data (RESULT itself, RESULT/pd, P/pareto), which clear() would remove.
         out = os.path.normpath(os.path.join(a.result, rel))
-        FOLDER = ResultFolder(a.result)
         FOLDER.check()
-        if rel != ".":
-            FOLDER.clear(rel)
-            FOLDER.declare(rel + "/")
+        FOLDER.check_out(rel)
+        FOLDER.clear(rel)
+        FOLDER.declare(rel + "/")
     try:
         os.makedirs(out, exist_ok=True)
     except OSError as e:

@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The scripts a user runs around rrr-sim: plots (headless) and the batch sweep.
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -161,7 +164,139 @@ std::vector<std::string> names_in(const std::string& dir) {
   std::sort(names.begin(), names.end());
   return names;
 }
+
+/// Everything under root, never following a link: path -> kind and bytes (or link target).
+std::map<std::string, std::string> snapshot(const std::string& root) {
+  std::map<std::string, std::string> out;
+  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
+       ++it) {
+    const std::string rel = fs::relative(it->path(), root).generic_string();
+    const fs::file_status st = it->symlink_status();
+    if (fs::is_symlink(st))
+      out[rel] = "link " + fs::read_symlink(it->path()).string();
+    else if (fs::is_directory(st))
+      out[rel] = "folder";
+    else
+      out[rel] = "file " + rrr::test::slurp(it->path().string());
+  }
+  return out;
+}
+
+/// command refuses: exit 2, one line (no traceback) holding `says`, dir as it was.
+void refused(const std::string& command, const std::string& dir, const std::string& says) {
+  const auto before = snapshot(dir);
+  const std::string err = dir + ".err";
+  const int status = sh(command + " > /dev/null 2>" + err);
+  const std::string said = rrr::test::slurp(err);
+  INFO(command);
+  INFO(said);
+  CHECK(status == 2);
+  CHECK(said.find(says) != std::string::npos);
+  CHECK(said.find("Traceback") == std::string::npos);
+  CHECK(std::count(said.begin(), said.end(), '\n') == 1);
+  CHECK(snapshot(dir) == before);
+}
+
+bool have_matplotlib() {
+  if (sh("/usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null") == 0) return true;
+  rrr::test::missing_peer(
+      "python3-matplotlib not installed: plots not checked (scripts/setup.sh --test)");
+  return false;
+}
 }  // namespace
+
+TEST_CASE("plot.py --out inside the result: only a missing or empty folder or one of its figures",
+          "[scripts]") {
+  if (!have_matplotlib()) return;
+  // clear() removed every listed file under --out: --out RUN/pd deleted pd's trajectory and
+  // torques, --out P/pareto every point's checkpoint, history, summary and tuned.yaml.
+  const std::string where = tmp("inside"), run = where + "/run", front = where + "/front";
+  fs::create_directories(where);
+  REQUIRE(sh(kBin + " run -q -o " + run + " --set trajectory.duration=0.3 > /dev/null") == 0);
+  REQUIRE(sh(kBin + " tune -q -o " + front +
+             " --set trajectory.duration=0.2 --population 4 --generations 1 --pareto 2") == 0);
+  const std::string plot_run = kScripts + "/plot.py " + run + " --rrr-sim " + kBin + " --out ";
+  const std::string plot_front = kScripts + "/plot.py " + front + " --rrr-sim " + kBin + " --out ";
+  refused(plot_run + run + "/pd", run,
+          "--out holds " + run + "/pd/torques.csv, which plot.py did not write");
+  refused(plot_run + run + "/fuzzy_pd/", run, "holds " + run + "/fuzzy_pd/torques.csv");
+  refused(plot_run + run, run, "holds " + run + "/config.yaml");
+  refused(plot_run + run + "/.", run, "holds " + run + "/config.yaml");
+  refused(plot_front + front + "/pareto", front, "holds " + front + "/pareto/0/checkpoint.txt");
+  refused(plot_front + front + "/pareto/1", front, "holds " + front + "/pareto/1/checkpoint.txt");
+  // A page of rrr-sim report's among the figures: refused too, the page kept.
+  REQUIRE(sh(kScripts + "/plot.py " + run + " --rrr-sim " + kBin + " > /dev/null") == 0);
+  REQUIRE(sh(kBin + " report " + run + " -o " + run + "/plots/report.html > /dev/null") == 0);
+  refused(plot_run + run + "/plots", run, "holds " + run + "/plots/report.html");
+  // A missing folder inside, and later the same folder of plot.py's own figures: accepted,
+  // listed in the result's manifest.
+  REQUIRE(sh(plot_front + front + "/figs > /dev/null") == 0);
+  CHECK(rrr::test::slurp(front + "/.rrr-sim").find("\nfigs/pareto.png\n") != std::string::npos);
+  REQUIRE(sh(plot_front + front + "/figs > /dev/null") == 0);
+  CHECK(png_size(front + "/figs/pareto.png").first > 0);
+  CHECK(fs::exists(front + "/pareto/0/checkpoint.txt"));
+}
+
+TEST_CASE("plot.py reads the result under its lock: held by another it refuses at once naming it",
+          "[scripts]") {
+  if (!have_matplotlib()) return;
+  // With --out outside the result plot.py locked only --out: a run ending meanwhile gave mixed
+  // data or a traceback. It takes the result's lock as rrr-sim report does, and a --pareto
+  // point's P/pareto/k is read under P's lock (under which the Pareto run writes it).
+  const std::string where = tmp("read-lock"), run = where + "/run", front = where + "/front";
+  fs::create_directories(where);
+  REQUIRE(sh(kBin + " run -q -o " + run + " --set trajectory.duration=0.3 > /dev/null") == 0);
+  REQUIRE(sh(kBin + " tune -q -o " + front +
+             " --set trajectory.duration=0.2 --population 4 --generations 1 --pareto 2") == 0);
+  const std::string point = front + "/pareto/0";
+  for (const auto& [read, locked] : {std::pair{run, run}, std::pair{point, front}}) {
+    INFO(read);
+    const int fd = ::open(locked.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    REQUIRE(fd >= 0);
+    REQUIRE(::flock(fd, LOCK_EX | LOCK_NB) == 0);  // as a run writing it holds it
+    const std::string message = "error: " + locked + ": another rrr-sim (process " +
+                                std::to_string(::getpid()) +
+                                ") is writing this folder; wait for it to end\n";
+    const auto start = std::chrono::steady_clock::now();
+    CHECK(sh(kScripts + "/plot.py " + read + " --rrr-sim " + kBin + " --out " + where + "/figs 2>" +
+             where + "/plot.err") == 2);
+    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));  // no waiting
+    CHECK(rrr::test::slurp(where + "/plot.err") == message);
+    CHECK_FALSE(fs::exists(where + "/figs"));
+    // rrr-sim report says the same.
+    CHECK(sh(kBin + " report " + read + " -o " + where + "/page.html 2>" + where + "/report.err") ==
+          2);
+    CHECK(rrr::test::slurp(where + "/report.err") == message);
+    ::close(fd);
+    REQUIRE(sh(kScripts + "/plot.py " + read + " --rrr-sim " + kBin + " --out " + where +
+               "/figs > /dev/null") == 0);
+    fs::remove_all(where + "/figs");
+  }
+}
+
+TEST_CASE(
+    "plot.py takes a .rrr-sim.tmp-PID for its own only if it holds a manifest as rrr-sim does",
+    "[scripts]") {
+  if (!have_matplotlib()) return;
+  const std::string t = tmp("manifest-tmp");
+  REQUIRE(sh(kBin + " tune -q -o " + t +
+             " --set trajectory.duration=0.2 --population 4 --generations 1 > /dev/null") == 0);
+  const std::string plot = kScripts + "/plot.py " + t + " --rrr-sim " + kBin;
+  // A file of the user's of that shape, and one that reads as a manifest up to an entry
+  // outside the folder: not a manifest, refused and kept, as rrr-sim refuses them.
+  for (const std::string text : {"mine\n", "rrr-sim manifest 1\ncommand tune\n../escape\n",
+                                 "rrr-sim manifest 1\ncommand tune\nwriter me\n"}) {
+    INFO(text);
+    std::ofstream(t + "/.rrr-sim.tmp-7") << text;
+    refused(plot, t, "holds .rrr-sim.tmp-7");
+    CHECK(sh(kBin + " tune -q -o " + t +
+             " --set trajectory.duration=0.2 --population 4 --generations 1 2>/dev/null") == 2);
+  }
+  // A whole manifest: a killed writer's temporary, accepted (and left to rrr-sim to remove).
+  std::ofstream(t + "/.rrr-sim.tmp-7") << rrr::test::slurp(t + "/.rrr-sim");
+  CHECK(sh(plot + " > /dev/null") == 0);
+  CHECK(fs::exists(t + "/plots/convergence.png"));
+}
 
 TEST_CASE("plot.py --out outside the result replaces only the figures it wrote", "[scripts]") {
   if (sh("/usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null") != 0) {
@@ -421,7 +556,11 @@ TEST_CASE("sweep.sh writes only into its own folder and replaces only its own fi
   CHECK(names_in(mine) == std::vector<std::string>{"cases.txt", "sweep.csv"});
   // A missing folder becomes the sweep's own (a manifest of command sweep) ...
   const std::string own = where + "/own";
-  REQUIRE(sh(sweep + " -o " + own + " '8' '1' -- --set trajectory.duration=0.3 2>/dev/null") == 0);
+  REQUIRE(sh(sweep + " -o " + own + " '8' '1' -- --set trajectory.duration=0.3 2>" + where +
+             "/own.err") == 0);
+  CHECK(rrr::test::slurp(where + "/own.err")
+            .find("sweep: 1 case: 1 completed, 0 stopped early, 0 refused; table ") !=
+        std::string::npos);  // one case, not "1 cases"
   CHECK(rrr::test::slurp(own + "/.rrr-sim").rfind("rrr-sim manifest 1\ncommand sweep\n", 0) == 0);
   REQUIRE(fs::exists(own + "/sweep.csv"));
   // ... where a sweep of a broken config refuses every case (exit 2, counted) and leaves no
