@@ -466,6 +466,13 @@ ReportOutcome report(const ReportOptions& options) {
   OutputFolder held = lock_to_read(options.dir, page,
                                    "report the whole folder with `rrr-sim report {}`, or this "
                                    "one alone with -o outside {}");
+  // Inside the folder its manifest lists files rrr-sim wrote, but only a page report wrote is
+  // one report may replace: never a run's trajectory.csv, nor a file of the user's put in the
+  // place of the page (docs/files.md).
+  if (!rel.empty() && fs::exists(fs::symlink_status(out.path)) && !is_report_page(out.path))
+    throw OutputError(out.path +
+                      ": exists and is not a page rrr-sim report wrote; report replaces only its "
+                      "own pages: choose another -o");
   const std::string data = report_data(options.dir, &out);
   const std::string html = report_html("rrr-sim report: " + folder_name(options.dir), data);
   out.bytes = html.size();

@@ -331,6 +331,36 @@ TEST_CASE("report -o: a user's file is refused, an earlier page replaced", "[rep
   CHECK(rrr::is_report_page(page));
 }
 
+TEST_CASE("report -o inside the folder: only a page report wrote is replaced, never a run's file",
+          "[report][cli]") {
+  // The manifest lists the run's files: listed is not enough, the page's place must be
+  // missing or hold a page report wrote, as outside the folder.
+  const std::string dir = tmp("inside");
+  fs::remove_all(dir);
+  REQUIRE(rrr_sim("run -q --set trajectory.duration=0.1 -o " + dir).status == 0);
+  const std::string trajectory = slurp(dir + "/pd/trajectory.csv");
+  const std::string manifest = slurp(dir + "/.rrr-sim");
+  Outcome o = rrr_sim("report " + dir + " -o " + dir + "/pd/trajectory.csv");
+  CHECK(o.status == 2);
+  CHECK(o.err == "error: " + dir +
+                     "/pd/trajectory.csv: exists and is not a page rrr-sim report wrote; report "
+                     "replaces only its own pages: choose another -o\n");
+  CHECK(slurp(dir + "/pd/trajectory.csv") == trajectory);
+  CHECK(slurp(dir + "/.rrr-sim") == manifest);
+  // The default page, listed, then a user's file put in its place: kept.
+  REQUIRE(rrr_sim("report " + dir).status == 0);
+  REQUIRE(rrr_sim("report " + dir).status == 0);  // its own page: replaced
+  const std::string listed = slurp(dir + "/.rrr-sim");
+  std::ofstream(dir + "/report.html") << "my notes\n";
+  o = rrr_sim("report " + dir);
+  CHECK(o.status == 2);
+  CHECK(o.err == "error: " + dir +
+                     "/report.html: exists and is not a page rrr-sim report wrote; report "
+                     "replaces only its own pages: choose another -o\n");
+  CHECK(slurp(dir + "/report.html") == "my notes\n");
+  CHECK(slurp(dir + "/.rrr-sim") == listed);
+}
+
 TEST_CASE("report: many runs keep to the page's total of frames", "[report][cli]") {
   // 128 runs (60 Monte Carlo draws and the named scenarios, two controllers) of 301 rows: the
   // total of kReportTotalFrames gives each under 100 frames, fewer than a run's rows.
