@@ -221,6 +221,29 @@ fs::path normal(const std::string& p) {
   return a;
 }
 
+/// p resolved as the kernel resolves it: a symbolic link before a ".." is followed first
+/// ("L/../R" with L -> deep/sub is deep/R, not R), the missing rest of the path appended.
+/// Throws when a ".." follows a component that does not exist or is not a folder: the kernel
+/// cannot resolve such a path (ENOENT, ENOTDIR), whatever its lexical form says.
+fs::path resolved(const std::string& p) {
+  std::error_code ec;
+  fs::path prefix;  // as p names it: relative ones from the working folder, as the kernel
+  for (const fs::path& part : fs::path(p)) {
+    if (part == ".." && !fs::is_directory(prefix.empty() ? fs::path(".") : prefix, ec)) {
+      const bool exists = fs::exists(fs::symlink_status(prefix, ec));
+      throw OutputError(p + ": cannot be resolved: " + prefix.string() +
+                        (exists ? " is not a folder" : " does not exist") +
+                        ", so the '..' after it leads nowhere");
+    }
+    prefix /= part;
+  }
+  const fs::path a = fs::absolute(p, ec);
+  fs::path r = ec ? fs::path() : fs::weakly_canonical(a, ec);
+  if (ec) throw OutputError(p + ": cannot be resolved (" + ec.message() + ")");
+  if (!r.empty() && r.filename().empty()) r = r.parent_path();  // "dir/" as "dir"
+  return r;
+}
+
 std::string errno_text() {
   return std::strerror(errno);
 }
@@ -326,6 +349,47 @@ std::vector<std::string> entries_of(const std::string& rel, bool folder) {
   return out;
 }
 
+/// The folder whose manifest lists dir, a folder without a manifest of its own (a --pareto
+/// point's P/pareto/k is P's), as dir names it ("P" of "P/pareto/k"), and its command; "" when
+/// dir has a manifest or the nearest enclosing manifest does not list it. With within, also
+/// a path inside such a listed folder ("R/pd/x" of R's "pd/"), missing or not, of a folder of
+/// rrr-sim's own (run, tune, pareto, plot: not a sweep's, whose listed folders are the runs').
+/// entry: the listed folder found (its manifest's line), when wanted.
+std::pair<std::string, std::string> enclosing_folder(const std::string& dir, bool within = false,
+                                                     std::string* entry = nullptr) {
+  if (fs::exists(fs::symlink_status(dir + "/" + kManifestName))) return {};
+  const fs::path where = resolved(dir);
+  for (fs::path up = where.parent_path(); !up.empty(); up = up.parent_path()) {
+    Manifest m;
+    try {
+      if (!read_manifest(up.string(), m)) {
+        if (up == up.root_path()) break;
+        continue;
+      }
+    } catch (const OutputError&) {
+      break;
+    }
+    const std::string rel = inside(where, up);
+    std::string listed = !rel.empty() && m.entries.count(rel + "/") ? rel + "/" : "";
+    if (within && listed.empty() && !rel.empty() && m.command != "sweep")
+      for (const std::string& e : entries_of(rel, true))
+        if (listed.empty() && m.entries.count(e)) listed = e;
+    if (listed.empty()) break;
+    if (entry) *entry = listed;
+    // The enclosing folder as dir names it: dir without rel's components.
+    std::string given = fs::path(dir).lexically_normal().generic_string();
+    while (given.size() > 1 && given.back() == '/') given.pop_back();
+    std::string named = up.string();
+    if (given == rel)
+      named = ".";
+    else if (given.size() > rel.size() &&
+             given.compare(given.size() - rel.size() - 1, std::string::npos, "/" + rel) == 0)
+      named = given.substr(0, given.size() - rel.size() - 1);
+    return {named.empty() ? "/" : named, m.command};
+  }
+  return {};
+}
+
 /// Adds the entries to s's manifest (after the pending removal); rewrites it if any is new.
 void add_entries(OutputFolder::State& s, const std::vector<std::string>& entries) {
   const std::lock_guard<std::mutex> lock(s.mutex);
@@ -427,19 +491,29 @@ OutputFolder prepare_output_dir(const std::string& dir, const std::string& comma
     make_output_folder(dir);
     return folder;
   }
+  // Where the kernel puts the folder, its links followed (a path it cannot resolve refused).
+  const fs::path real_dir = resolved(dir);
+  // A folder an rrr-sim folder's manifest lists (a run's controller folder, a Pareto point):
+  // its files are that folder's, replaced when it runs again.
+  std::string listed;
+  const auto [enclosing, by] = enclosing_folder(dir, true, &listed);
+  if (!enclosing.empty())
+    throw OutputError(dir + ": inside the " + by + " folder " + enclosing + ", whose " +
+                      kManifestName + " manifest lists " + echo(listed) + " as its own: " +
+                      (keep_earlier ? "resume " + enclosing + " itself, or choose another -o"
+                                    : std::string("choose another -o")));
   // An input inside the output folder would be replaced or removed by the command's files.
   std::error_code ec;
-  const fs::path real_dir = fs::weakly_canonical(s.where, ec);
   for (const std::string& input : inputs) {
     if (input.empty()) continue;
-    const fs::path real = fs::weakly_canonical(normal(input), ec);
+    const fs::path real = resolved(input);
     const std::string held = inside(real, real_dir);
     if (!held.empty())
       throw OutputError(dir + ": the output folder holds " + echo(held) + ", an input of this " +
                         "command (" + echo(input) + "); keep inputs outside it or choose " +
                         "another -o");
   }
-  if (!fs::exists(s.where, ec)) {
+  if (!fs::exists(real_dir, ec)) {
     fs::create_directories(dir, ec);
     if (ec) throw OutputError(dir + ": cannot create the output folder (" + ec.message() + ")");
   }
@@ -469,38 +543,6 @@ OutputFolder prepare_output_dir(const std::string& dir, const std::string& comma
 }
 
 namespace {
-
-/// The folder whose manifest lists dir, a folder without a manifest of its own (a --pareto
-/// point's P/pareto/k is P's), as dir names it ("P" of "P/pareto/k"), and its command; "" when
-/// dir has a manifest or the nearest enclosing manifest does not list it.
-std::pair<std::string, std::string> enclosing_folder(const std::string& dir) {
-  if (fs::exists(fs::symlink_status(dir + "/" + kManifestName))) return {};
-  const fs::path where = normal(dir);
-  for (fs::path up = where.parent_path(); !up.empty(); up = up.parent_path()) {
-    Manifest m;
-    try {
-      if (!read_manifest(up.string(), m)) {
-        if (up == up.root_path()) break;
-        continue;
-      }
-    } catch (const OutputError&) {
-      break;
-    }
-    const std::string rel = inside(where, up);
-    if (rel.empty() || !m.entries.count(rel + "/")) break;
-    // The enclosing folder as dir names it: dir without rel's components.
-    std::string given = fs::path(dir).lexically_normal().generic_string();
-    while (given.size() > 1 && given.back() == '/') given.pop_back();
-    std::string named = up.string();
-    if (given == rel)
-      named = ".";
-    else if (given.size() > rel.size() &&
-             given.compare(given.size() - rel.size() - 1, std::string::npos, "/" + rel) == 0)
-      named = given.substr(0, given.size() - rel.size() - 1);
-    return {named.empty() ? "/" : named, m.command};
-  }
-  return {};
-}
 
 void check_new_entries(OutputFolder::State& s, const std::vector<std::string>& entries);
 

@@ -168,6 +168,55 @@ TEST_CASE("Output folder: an input inside the output folder is refused before an
   refused(bin() + " run -q " + config + " -o " + link, exp, "an input");
 }
 
+TEST_CASE("Output folder: -o is resolved as the kernel resolves it, a link before '..' followed",
+          "[cli][output]") {
+  // L -> deep/sub: L/../R is deep/R (the kernel follows L, then goes up), not R. A lexical
+  // normalisation took it for R and the run replaced its own input deep/R/config.yaml.
+  const std::string base = tmp("dotdot");
+  REQUIRE(rrr_sim(kRun + " -o " + base + "/deep/R").status == 0);
+  fs::create_directories(base + "/deep/sub");
+  fs::create_symlink(base + "/deep/sub", base + "/L");
+  refused(bin() + " run " + base + "/deep/R/config.yaml" + kRunFlags + " -o " + base + "/deep/R",
+          base, "holds config.yaml, an input of this command");
+  refused(bin() + " run " + base + "/deep/R/config.yaml" + kRunFlags + " -o " + base + "/L/../R",
+          base, "holds config.yaml, an input of this command");
+  // A '..' after a component that does not exist: the kernel cannot resolve the path (it
+  // said "is not a folder" of an existing r1); nothing is created on the way (no summ).
+  REQUIRE(rrr_sim(kRun + " -o " + base + "/r1").status == 0);
+  refused(bin() + " " + kRun + " -o " + base + "/summ/../r1", base,
+          base + "/summ/../r1: cannot be resolved: " + base +
+              "/summ does not exist, so the '..' after it leads nowhere");
+  refused(bin() + " " + kRun + " -o " + base + "/r1/summary.csv/../x", base,
+          "/r1/summary.csv is not a folder, so the '..' after it leads nowhere");
+  // Through the link to a new folder: written where the kernel puts it.
+  CHECK(rrr_sim(kRun + " -o " + base + "/L/../new").status == 0);
+  CHECK(fs::exists(base + "/deep/new/summary.csv"));
+  CHECK_FALSE(fs::exists(base + "/new"));
+}
+
+TEST_CASE("Output folder: a folder inside an rrr-sim folder is refused as that folder's",
+          "[cli][output]") {
+  // A run's controller folder, a Pareto folder's pareto/ and its points have no manifest of
+  // their own: the enclosing folder's lists them. Refused naming it, never "delete it".
+  const std::string r = tmp("enclosed-run"), f = tmp("enclosed-pareto");
+  REQUIRE(rrr_sim(kRun + " -o " + r).status == 0);
+  REQUIRE(rrr_sim(kPareto + " -o " + f).status == 0);
+  refused(bin() + " " + kRun + " -o " + r + "/pd", r,
+          r + "/pd: inside the run folder " + r +
+              ", whose .rrr-sim manifest lists pd/ as its own: choose another -o\n");
+  refused(bin() + " " + kRun + " -o " + r + "/pd/new", r,
+          r + "/pd/new: inside the run folder " + r +
+              ", whose .rrr-sim manifest lists pd/ as its own: choose another -o\n");
+  refused(bin() + " " + kRun + " -o " + f + "/pareto", f,
+          f + "/pareto: inside the pareto folder " + f +
+              ", whose .rrr-sim manifest lists pareto/ as its own: choose another -o\n");
+  refused(bin() + " " + kTune + " --resume -o " + f + "/pareto/0", f,
+          f + "/pareto/0: inside the pareto folder " + f +
+              ", whose .rrr-sim manifest lists pareto/0/ as its own: resume " + f +
+              " itself, or choose another -o\n");
+  refused(bin() + " " + kTune + " -o " + f + "/pareto/0", f, "inside the pareto folder");
+}
+
 TEST_CASE("Output folder: symbolic links are never written through nor followed", "[cli][output]") {
   const std::string r = tmp("links");
   const std::string outside = tmp("links-outside");
