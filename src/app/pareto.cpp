@@ -11,6 +11,7 @@
 #include "rrr/app/run.hpp"
 #include "rrr/app/run_controller.hpp"
 #include "rrr/io/csv.hpp"
+#include "rrr/io/output_folder.hpp"
 #include "rrr/io/results.hpp"
 #include "rrr/tuning/breakpoint_problem.hpp"
 
@@ -142,6 +143,7 @@ TuneOutcome tune_pareto(const Config& config, const TuneOptions& opt, int points
                        enum_name(config.tuning.genes) + ")"});
   // The output folder before level 1's simulation, so that a bad -o fails at once.
   OutputFolder folder;
+  if (opt.resume && is_first_rank()) check_resumable(opt.dir);  // nothing to resume: refused
   if (is_first_rank())
     folder = prepare_output_dir(opt.dir, "pareto", opt.resume, {}, input_files(config, opt.inputs));
   // Level 1 once for the whole front: the torque bound does not enter it.

@@ -20,6 +20,7 @@
 #include "rrr/app/tune/search.hpp"
 #include "rrr/io/csv.hpp"
 #include "rrr/io/output_files.hpp"
+#include "rrr/io/output_folder.hpp"
 #include "rrr/io/results.hpp"
 #include "rrr/tuning/caching_evaluator.hpp"
 #include "rrr/tuning/grid.hpp"
@@ -178,6 +179,9 @@ TuneOutcome tune(const Config& config, const TuneOptions& opt) {
   // 0 writes.
   // A tune stopped before its first checkpoint (killed in generation 0) has nothing to
   // continue: --resume starts it over, as a Pareto front's points do, and says so.
+  // A missing or empty folder is no killed tune's (one leaves its manifest at least):
+  // nothing to resume, refused rather than started over.
+  if (opt.resume && is_first_rank()) check_resumable(opt.dir);
   TuneOptions started = opt;
   started.resume =
       opt.resume &&

@@ -461,6 +461,15 @@ OutputFolder::~OutputFolder() {
   ::close(state_->fd);  // releases the flock
 }
 
+void check_resumable(const std::string& dir) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(dir, ec);
+  if (!fs::exists(st))
+    throw OutputError("nothing to resume: " + dir + " does not exist; run without --resume");
+  if (fs::is_directory(st) && fs::is_empty(dir, ec) && !ec)
+    throw OutputError("nothing to resume: " + dir + " is an empty folder; run without --resume");
+}
+
 OutputFolder prepare_output_dir(const std::string& dir, const std::string& command,
                                 bool keep_earlier, const std::vector<std::string>& names,
                                 const std::vector<std::string>& inputs) {

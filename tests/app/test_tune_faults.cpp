@@ -510,6 +510,40 @@ TEST_CASE("A tune stopped before its first checkpoint starts over under --resume
   CHECK(slurp(d + "/checkpoint.txt") == slurp(reference + "/checkpoint.txt"));
 }
 
+TEST_CASE("tune --resume of a missing or empty folder is refused: nothing to resume",
+          "[tuning][faults][cli]") {
+  // Neither is a killed tune's (it leaves its manifest, or the manifest's temporary, first):
+  // a fresh tune there passed for a resumed one, saying the tune had stopped.
+  const std::string missing = tmp("resume-missing"), empty = tmp("resume-empty");
+  std::filesystem::remove_all(missing);
+  std::filesystem::remove_all(empty);
+  std::filesystem::create_directories(empty);
+  for (const std::string pareto : {"", " --pareto 2"}) {
+    INFO(pareto);
+    Outcome o = tune_cli("--population 4 --generations 1 --resume -o " + missing + pareto);
+    CHECK(o.status == 2);
+    CHECK(o.err ==
+          "error: nothing to resume: " + missing + " does not exist; run without --resume\n");
+    CHECK_FALSE(std::filesystem::exists(missing));
+    o = tune_cli("--population 4 --generations 1 --resume -o " + empty + pareto);
+    CHECK(o.status == 2);
+    CHECK(o.err ==
+          "error: nothing to resume: " + empty + " is an empty folder; run without --resume\n");
+    CHECK(std::filesystem::is_empty(empty));
+  }
+  // A tune killed before its manifest's first rename leaves only the temporary: started over.
+  const std::string first = tmp("resume-first"), killed = tmp("resume-killed");
+  std::filesystem::remove_all(killed);
+  REQUIRE(tune_cli("--population 4 --generations 1 -o " + first).status == 0);
+  std::filesystem::create_directories(killed);
+  spit(killed + "/.rrr-sim.tmp-99999", slurp(first + "/.rrr-sim"));
+  const Outcome o = tune_cli("--population 4 --generations 1 --resume -o " + killed);
+  INFO(o.err);
+  CHECK(o.status == 0);
+  CHECK(o.err.find("holds no checkpoint yet") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(killed + "/.rrr-sim.tmp-99999"));
+}
+
 TEST_CASE("A refused --resume leaves the folder as it was: every file, time and temporary",
           "[tuning][faults][cli]") {
   const std::string d = tmp("refused-resume");

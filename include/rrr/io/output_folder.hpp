@@ -56,6 +56,11 @@ OutputFolder prepare_output_dir(const std::string& dir, const std::string& comma
                                 const std::vector<std::string>& names = {},
                                 const std::vector<std::string>& inputs = {});
 
+/// For --resume, before prepare_output_dir: throws OutputError when dir is missing or an empty
+/// folder, which no tune left (a killed tune leaves at least its manifest, or the manifest's
+/// temporary): there is nothing to resume, and a fresh tune would pass for a resumed one.
+void check_resumable(const std::string& dir);
+
 /// For a later writer into a finished folder (scripts/plot.py's plots/, `rrr-sim report`'s
 /// report.html): locks dir and adds `entries` (paths relative to dir, a folder's with its
 /// files) to its manifest, or throws OutputError when dir has no manifest, another process
