@@ -126,8 +126,10 @@ class LeastTorque final : public ga::Evaluator {
     for (double v : x_) t += " " + ga::hex(v);
     return t + "\n";
   }
-  /// Reads text() back (path names the checkpoint in a fault); checks every value.
-  void restore(const std::string& text, const std::string& path, const ga::Problem& space) {
+  /// Reads text() back (path and line name the checkpoint's line in a fault); checks every
+  /// value, its genes as the population's are (bounds, the 2^-bits grid, ordering).
+  void restore(const std::string& text, const std::string& path, size_t line,
+               const ga::Problem& space, int bits) {
     std::istringstream in(text);
     std::vector<double> values;
     bool numbers = true;
@@ -137,8 +139,8 @@ class LeastTorque final : public ga::Evaluator {
       numbers = numbers && *end == '\0';
     }
     auto fail = [&](const std::string& why) {
-      throw OutputError(path + ": the kept least-torque candidate " + why +
-                        "; run without --resume to start over");
+      throw OutputError(path + ":" + std::to_string(line) + ": the kept least-torque candidate " +
+                        why + "; run without --resume to start over");
     };
     if (!numbers || (values.size() != 1 && values.size() != 1 + space.dimension()))
       fail("is malformed (" + std::to_string(values.size()) + " numbers)");
@@ -146,7 +148,7 @@ class LeastTorque final : public ga::Evaluator {
     // c_1 = max |tau| / bound - 1 >= -1; kFailedConstraint when none was seen.
     if (!std::isfinite(c1) || c1 < -1.0) fail("has c_1 " + std::to_string(c1));
     const ga::Genes x(values.begin() + 1, values.end());
-    if (!x.empty() && !space.feasible(x)) fail("lies outside the search space");
+    if (!x.empty()) check_genes(path, line, "the kept least-torque candidate", x, space, bits);
     c1_ = c1;
     x_ = x;
   }
@@ -275,8 +277,8 @@ TuneOutcome tune(const Config& config, const TuneOptions& opt) {
   // the checkpoint's generation: a resumed run continues it exactly.
   if (opt.keep_least_torque) {
     so.kept = [&] { return least.text(); };
-    so.restore = [&](const std::string& text) {
-      least.restore(text, opt.dir + "/checkpoint.txt", space);
+    so.restore = [&](const std::string& text, size_t line) {
+      least.restore(text, opt.dir + "/checkpoint.txt", line, space, bits);
     };
   }
   so.write_tuned = [&](const ga::Genes& x) {

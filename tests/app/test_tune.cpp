@@ -2,6 +2,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <fstream>
@@ -452,9 +453,20 @@ TEST_CASE("tune --pareto --resume: a malformed kept least-torque candidate is an
     std::ofstream(file, std::ios::binary) << good.substr(0, kept) << "kept " << text.size() << "\n"
                                           << text << good.substr(state);
     p.resume = true;
-    CHECK_THROWS_WITH(tune_pareto(c, p, 2),
-                      Catch::Contains(file + ": the kept least-torque candidate"));
+    CHECK_THROWS_WITH(
+        tune_pareto(c, p, 2),
+        Catch::Contains(file + ":") && Catch::Contains(": the kept least-torque candidate"));
   }
+  // Off the 2^-6 grid (the population's genes are refused so): its line and field named.
+  const std::string line =
+      std::to_string(std::count(good.begin(), good.begin() + long(kept), '\n') + 2);
+  const std::string off = "-0x1p-2 0x1.0000001p-6 0x1p-1 0x1p-2 0x1p-1\n";
+  std::ofstream(file, std::ios::binary) << good.substr(0, kept) << "kept " << off.size() << "\n"
+                                        << off << good.substr(state);
+  CHECK_THROWS_WITH(tune_pareto(c, p, 2),
+                    Catch::Contains(file + ":" + line +
+                                    ": the kept least-torque candidate's gene 1 is "
+                                    "0.015625000058207661, not on the 2^-6 grid"));
 }
 
 TEST_CASE("tune --pareto interrupted and resumed equals an uninterrupted one", "[tuning][pareto]") {

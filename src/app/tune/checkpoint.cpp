@@ -106,19 +106,23 @@ struct ValueCheck {
   }
   /// An individual, its genes at `line` and its objective and violation at `values_line` (the
   /// same line in the GA's record, the next in ALGA's).
-  void individual(size_t line, size_t values_line, const std::string& who,
-                  const ga::Individual& i) const {
+  /// Genes at `line`: inside the search space's bounds, on its grid, ordered.
+  void genes(size_t line, const std::string& who, const ga::Genes& x) const {
     const double grid = bits > 0 ? std::ldexp(1.0, bits) : 0.0;
-    for (size_t d = 0; d < i.x.size(); ++d) {
+    for (size_t d = 0; d < x.size(); ++d) {
       const std::string field = who + "'s gene " + std::to_string(d + 1);
-      const double v = i.x[d], lo = space.lower[d], hi = space.upper[d];
+      const double v = x[d], lo = space.lower[d], hi = space.upper[d];
       // The search space's bounds: a breakpoint's inside (0, 1), a scaling gene's [-2, 2].
       if (!(v >= lo && v <= hi))
         fail(line, field + " is " + value(v) + ", outside [" + value(lo) + ", " + value(hi) + "]");
       if (bits > 0 && std::nearbyint(v * grid) != v * grid)
         fail(line, field + " is " + value(v) + ", not on the 2^-" + std::to_string(bits) + " grid");
     }
-    if (!space.feasible(i.x)) fail(line, who + "'s genes break the ordering of the search space");
+    if (!space.feasible(x)) fail(line, who + "'s genes break the ordering of the search space");
+  }
+  void individual(size_t line, size_t values_line, const std::string& who,
+                  const ga::Individual& i) const {
+    genes(line, who, i.x);
     // Every objective is a norm of the tracking error (tuning.objective): never below 0.
     non_negative(values_line, who + "'s objective", i.e.objective);
     non_negative(values_line, who + "'s violation", i.e.violation);
@@ -209,6 +213,7 @@ CheckpointParts read_checkpoint(
       !read_number(text, pos, parts.history.rows, ' ') || !read_hash(text, pos, parts.history.hash))
     fail("corrupt history line");
   if (!read_part(text, pos, "kept", parts.kept)) fail("truncated checkpoint (the kept state)");
+  parts.kept_line = lines_before(text, pos - parts.kept.size()) + 1;
   if (!read_part(text, pos, "state", parts.state)) fail("truncated checkpoint (the state)");
   parts.state_line = lines_before(text, pos - parts.state.size()) + 1;
   if (pos != text.size())
@@ -237,6 +242,11 @@ CheckpointParts read_checkpoint(
   if (s.has_best_feasible && s.best_feasible.x.size() != dimension)
     fail("a best individual with " + std::to_string(s.best_feasible.x.size()) + " genes");
   return parts;
+}
+
+void check_genes(const std::string& path, size_t line, const std::string& who, const ga::Genes& x,
+                 const ga::Problem& space, int bits) {
+  ValueCheck{path, space, bits}.genes(line, who, x);
 }
 
 void check_state_values(const std::string& path, size_t state_line, const std::string&,

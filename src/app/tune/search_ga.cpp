@@ -61,7 +61,7 @@ SearchResult run(const Solver& solver, State state, Deserialise deserialise,
         [&] { return solver.report(state).generation; });
     check_state_values(checkpoint, parts.state_line, parts.state, state, space, tc.bits);
     if (out.restore)
-      out.restore(parts.kept);
+      out.restore(parts.kept, parts.kept_line);
     else if (!parts.kept.empty())  // only a Pareto point keeps a candidate: not this tune's
       throw OutputError(checkpoint +
                         ": holds a kept least-torque candidate, which only a --pareto point "

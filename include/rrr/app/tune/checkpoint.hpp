@@ -26,6 +26,7 @@ struct CheckpointParts {
   std::string kept;       ///< TuneOptions' own state, opaque here
   std::string state;      ///< ga::serialise's text
   size_t state_line = 0;  ///< the file's line where the state's text begins (1 = the first)
+  size_t kept_line = 0;   ///< the same for the kept state's text
 };
 
 void write_checkpoint(const std::string& path, const std::string& print,
@@ -47,6 +48,10 @@ CheckpointParts read_checkpoint(
 /// where the state's text begins. Objectives are norms of the tracking error: never negative.
 void check_state_values(const std::string& path, size_t state_line, const std::string& state_text,
                         const ga::State& s, const ga::Problem& space, int bits);
+/// Genes read back at `line` of path (who: whose, for the message): inside the search space's
+/// bounds, on the 2^-bits grid (bits > 0) and ordered, as a state's individuals are checked.
+void check_genes(const std::string& path, size_t line, const std::string& who, const ga::Genes& x,
+                 const ga::Problem& space, int bits);
 /// The same for ALGA's state, and its own: a positive finite penalty parameter rho and
 /// feasibility eta, a subproblem count not below 0, its flags 0 or 1, finite non-negative
 /// multipliers, one per constraint of the space (space.constraints, when stated).

@@ -25,9 +25,10 @@ struct SearchOutput {
   std::function<void(const ga::Genes&)> write_tuned;
   std::function<void(const ga::Report&)> progress;  ///< after every generation
   /// The caller's own state, saved inside every checkpoint (so that it is always of the
-  /// checkpoint's generation) and handed back to restore on --resume; empty: none.
+  /// checkpoint's generation) and handed back to restore on --resume (with the checkpoint's
+  /// line where it begins, for a fault's message); empty: none.
   std::function<std::string()> kept;
-  std::function<void(const std::string&)> restore;
+  std::function<void(const std::string&, size_t)> restore;
   /// The GA's first individuals (ga::GeneticAlgorithm::start); a resume and NLopt ignore it.
   std::vector<ga::Genes> initial;
   /// NLopt's first point (NloptOptions::start); empty: the centre of the box. The GA ignores it.
