@@ -2,8 +2,10 @@
 #include "rrr/tuning/auglag.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -259,8 +261,22 @@ AuglagState deserialise_auglag(const std::string& text) {
   s.rho = read_number(in);
   s.eta = read_number(in);
   int has_best = 0, outer_feasible = 0;
-  if (!(in >> s.subproblem >> outer_feasible))
+  std::string count;
+  if (!(in >> count >> outer_feasible))
     throw std::runtime_error("checkpoint: truncated auglag state");
+  // Any integer an int holds (a negative one is the value check's to refuse); one beyond is
+  // named here, at its line (the record's second), not taken for a truncated record.
+  errno = 0;
+  char* end = nullptr;
+  const long long n = std::strtoll(count.c_str(), &end, 10);
+  if (end == count.c_str() || *end != '\0')
+    throw RecordError(1, "the subproblem count is '" + count.substr(0, 20) + "', not an integer");
+  if (errno == ERANGE || n < std::numeric_limits<int>::min() || n > std::numeric_limits<int>::max())
+    throw RecordError(
+        1, "the subproblem count is " + count.substr(0, 24) +
+               (count[0] == '-' ? std::string(", below 0")
+                                : ", above " + std::to_string(std::numeric_limits<int>::max())));
+  s.subproblem = int(n);
   s.outer_feasible = outer_feasible == 1;
   s.lambda = read_numbers(in);
   s.theta_best = read_numbers(in);

@@ -385,6 +385,15 @@ TEST_CASE("Every value a checkpoint holds is checked on --resume: exit 2 naming 
                        "the feasibility eta is nan", rho_line});
       cases.push_back({"subproblem -1", with_word(state, lines_after(state, 0, 1), 2, "-1"),
                        "the subproblem count is -1, below 0", rho_line});
+      // Beyond an int: named at its line too, not a "truncated auglag state".
+      cases.push_back({"subproblem 99999999999",
+                       with_word(state, lines_after(state, 0, 1), 2, "99999999999"),
+                       "the subproblem count is 99999999999, above 2147483647", rho_line});
+      cases.push_back({"subproblem -99999999999",
+                       with_word(state, lines_after(state, 0, 1), 2, "-99999999999"),
+                       "the subproblem count is -99999999999, below 0", rho_line});
+      cases.push_back({"subproblem x", with_word(state, lines_after(state, 0, 1), 2, "x"),
+                       "the subproblem count is 'x', not an integer", rho_line});
       cases.push_back({"outer feasibility flag 2",
                        with_word(state, lines_after(state, 0, 1), 3, "2"),
                        "the last subproblem's feasibility flag is '2', not 0 or 1", rho_line});

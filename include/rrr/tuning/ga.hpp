@@ -7,12 +7,20 @@
 
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace rrr::ga {
 
 using Genes = std::vector<double>;
+
+/// A value of a serialised record that cannot be read, at the record's line `line` (0: its
+/// first): a reader of a file holding the record names the file's line and the field.
+struct RecordError : std::runtime_error {
+  RecordError(size_t at, const std::string& what) : std::runtime_error(what), line(at) {}
+  size_t line;
+};
 
 /// One candidate's objective and its nonlinear-constraint violation (0 = feasible).
 struct Evaluation {

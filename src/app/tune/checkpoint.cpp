@@ -222,6 +222,9 @@ CheckpointParts read_checkpoint(
   const ga::State* state = nullptr;
   try {
     state = &deserialise(parts.state);
+  } catch (const ga::RecordError& e) {  // a value the record's reader names, at its line
+    throw OutputError(path + ":" + std::to_string(parts.state_line + e.line) + ": " + e.what() +
+                      "; run without --resume to start over");
   } catch (const std::exception& e) {
     fail(std::string("corrupt GA state: ") + e.what());
   }
