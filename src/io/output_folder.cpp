@@ -232,8 +232,8 @@ fs::path resolved(const std::string& p) {
     if (part == ".." && !fs::is_directory(prefix.empty() ? fs::path(".") : prefix, ec)) {
       const bool exists = fs::exists(fs::symlink_status(prefix, ec));
       throw OutputError(p + ": cannot be resolved: " + prefix.string() +
-                        (exists ? " is not a folder" : " does not exist") +
-                        ", so the '..' after it leads nowhere");
+                        (exists ? " is not a folder, so the '..' after it leads nowhere"
+                                : " does not exist, so the '..' after it leads nowhere"));
     }
     prefix /= part;
   }
@@ -369,9 +369,11 @@ std::pair<std::string, std::string> enclosing_folder(const std::string& dir, boo
     } catch (const OutputError&) {
       break;
     }
+    // A sweep's listed folders are its runs' (scripts/sweep.sh runs rrr-sim into each).
+    if (within && m.command == "sweep") break;
     const std::string rel = inside(where, up);
     std::string listed = !rel.empty() && m.entries.count(rel + "/") ? rel + "/" : "";
-    if (within && listed.empty() && !rel.empty() && m.command != "sweep")
+    if (within && listed.empty() && !rel.empty())
       for (const std::string& e : entries_of(rel, true))
         if (listed.empty() && m.entries.count(e)) listed = e;
     if (listed.empty()) break;
