@@ -385,6 +385,15 @@ TEST_CASE("Every value a checkpoint holds is checked on --resume: exit 2 naming 
                        "the feasibility eta is nan", rho_line});
       cases.push_back({"subproblem -1", with_word(state, lines_after(state, 0, 1), 2, "-1"),
                        "the subproblem count is -1, below 0", rho_line});
+      // Beyond an int: named at its line too, not a "truncated auglag state".
+      cases.push_back({"subproblem 99999999999",
+                       with_word(state, lines_after(state, 0, 1), 2, "99999999999"),
+                       "the subproblem count is 99999999999, above 2147483647", rho_line});
+      cases.push_back({"subproblem -99999999999",
+                       with_word(state, lines_after(state, 0, 1), 2, "-99999999999"),
+                       "the subproblem count is -99999999999, below 0", rho_line});
+      cases.push_back({"subproblem x", with_word(state, lines_after(state, 0, 1), 2, "x"),
+                       "the subproblem count is 'x', not an integer", rho_line});
       cases.push_back({"outer feasibility flag 2",
                        with_word(state, lines_after(state, 0, 1), 3, "2"),
                        "the last subproblem's feasibility flag is '2', not 0 or 1", rho_line});
@@ -508,6 +517,40 @@ TEST_CASE("A tune stopped before its first checkpoint starts over under --resume
   CHECK(o.err.find("holds no checkpoint yet") != std::string::npos);
   CHECK(slurp(d + "/history.csv") == slurp(reference + "/history.csv"));
   CHECK(slurp(d + "/checkpoint.txt") == slurp(reference + "/checkpoint.txt"));
+}
+
+TEST_CASE("tune --resume of a missing or empty folder is refused: nothing to resume",
+          "[tuning][faults][cli]") {
+  // Neither is a killed tune's (it leaves its manifest, or the manifest's temporary, first):
+  // a fresh tune there passed for a resumed one, saying the tune had stopped.
+  const std::string missing = tmp("resume-missing"), empty = tmp("resume-empty");
+  std::filesystem::remove_all(missing);
+  std::filesystem::remove_all(empty);
+  std::filesystem::create_directories(empty);
+  for (const std::string pareto : {"", " --pareto 2"}) {
+    INFO(pareto);
+    Outcome o = tune_cli("--population 4 --generations 1 --resume -o " + missing + pareto);
+    CHECK(o.status == 2);
+    CHECK(o.err ==
+          "error: nothing to resume: " + missing + " does not exist; run without --resume\n");
+    CHECK_FALSE(std::filesystem::exists(missing));
+    o = tune_cli("--population 4 --generations 1 --resume -o " + empty + pareto);
+    CHECK(o.status == 2);
+    CHECK(o.err ==
+          "error: nothing to resume: " + empty + " is an empty folder; run without --resume\n");
+    CHECK(std::filesystem::is_empty(empty));
+  }
+  // A tune killed before its manifest's first rename leaves only the temporary: started over.
+  const std::string first = tmp("resume-first"), killed = tmp("resume-killed");
+  std::filesystem::remove_all(killed);
+  REQUIRE(tune_cli("--population 4 --generations 1 -o " + first).status == 0);
+  std::filesystem::create_directories(killed);
+  spit(killed + "/.rrr-sim.tmp-99999", slurp(first + "/.rrr-sim"));
+  const Outcome o = tune_cli("--population 4 --generations 1 --resume -o " + killed);
+  INFO(o.err);
+  CHECK(o.status == 0);
+  CHECK(o.err.find("holds no checkpoint yet") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(killed + "/.rrr-sim.tmp-99999"));
 }
 
 TEST_CASE("A refused --resume leaves the folder as it was: every file, time and temporary",
