@@ -53,8 +53,9 @@ TEST_CASE("Output files: standard output (-o -), links, pipes, folders and empty
   const std::string h_target = c_dir + "/target.h", h_link = c_dir + "/c_link.h";
   REQUIRE(rrr_sim("fis export --format c -o " + c_file).status == 0);
   for (const std::string& p : {c_link, h_link}) fs::remove(p);
-  std::ofstream(c_target) << "old";
-  std::ofstream(h_target) << "old";
+  // The targets hold an earlier export (the C export replaces only files rrr-sim generated).
+  fs::copy_file(c_file, c_target, fs::copy_options::overwrite_existing);
+  fs::copy_file(c_dir + "/ctrl.h", h_target, fs::copy_options::overwrite_existing);
   fs::create_symlink(c_target, c_link);
   fs::create_symlink(h_target, h_link);
   REQUIRE(rrr_sim("fis export --format c -o " + c_link).status == 0);
