@@ -41,24 +41,6 @@ const std::string kRun = "run" + kRunFlags;
 const std::string kTune = "tune" + kTuneFlags;
 const std::string kPareto = kTune + " --pareto 2";
 
-/// Everything under root, never following a link: path -> kind and bytes (or link target).
-std::map<std::string, std::string> snapshot(const std::string& root) {
-  std::map<std::string, std::string> out;
-  if (!fs::exists(fs::symlink_status(root))) return out;
-  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
-       ++it) {
-    const std::string rel = fs::relative(it->path(), root).generic_string();
-    const fs::file_status st = it->symlink_status();
-    if (fs::is_symlink(st))
-      out[rel] = "link " + fs::read_symlink(it->path()).string();
-    else if (fs::is_directory(st))
-      out[rel] = "folder";
-    else
-      out[rel] = "file " + slurp(it->path().string());
-  }
-  return out;
-}
-
 void write(const std::string& path, const std::string& text) {
   fs::create_directories(fs::path(path).parent_path());
   std::ofstream(path) << text;

@@ -21,6 +21,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using rrr::test::snapshot;
+
 int sh(const std::string& command) {
   const int raw = std::system((command + " </dev/null").c_str());
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -163,23 +165,6 @@ std::vector<std::string> names_in(const std::string& dir) {
   for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
   return names;
-}
-
-/// Everything under root, never following a link: path -> kind and bytes (or link target).
-std::map<std::string, std::string> snapshot(const std::string& root) {
-  std::map<std::string, std::string> out;
-  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
-       ++it) {
-    const std::string rel = fs::relative(it->path(), root).generic_string();
-    const fs::file_status st = it->symlink_status();
-    if (fs::is_symlink(st))
-      out[rel] = "link " + fs::read_symlink(it->path()).string();
-    else if (fs::is_directory(st))
-      out[rel] = "folder";
-    else
-      out[rel] = "file " + rrr::test::slurp(it->path().string());
-  }
-  return out;
 }
 
 /// command refuses: exit 2, one line (no traceback) holding `says`, dir as it was.

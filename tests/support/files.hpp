@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Shared test support for reading the files a run writes back: whole files and CSV cells.
+// Shared test support for reading the files a run writes back: whole files, CSV cells and
+// snapshots of folders.
 #pragma once
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -15,6 +18,26 @@ namespace rrr::test {
 inline std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+/// Everything under root, never following a link: path -> kind and bytes (or link target);
+/// empty when root does not exist. Two snapshots equal: nothing under root changed.
+inline std::map<std::string, std::string> snapshot(const std::string& root) {
+  namespace fs = std::filesystem;
+  std::map<std::string, std::string> out;
+  if (!fs::exists(fs::symlink_status(root))) return out;
+  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
+       ++it) {
+    const std::string rel = fs::relative(it->path(), root).generic_string();
+    const fs::file_status st = it->symlink_status();
+    if (fs::is_symlink(st))
+      out[rel] = "link " + fs::read_symlink(it->path()).string();
+    else if (fs::is_directory(st))
+      out[rel] = "folder";
+    else
+      out[rel] = "file " + slurp(it->path().string());
+  }
+  return out;
 }
 
 /// A CSV file's cells as text, split at every comma (summary.csv holds names as well as
