@@ -255,8 +255,10 @@ def is_figure(name):
 
 def enclosing_folder(path):
     """(the folder as path names it, its command) for the nearest folder above path whose
-    manifest lists path as a folder (a --pareto point's P/pareto/k is P's), else None."""
-    where = os.path.abspath(path)
+    manifest lists path as a folder (a --pareto point's P/pareto/k is P's), else None. The
+    path is resolved as the kernel resolves it (its links followed), as rrr-sim does: a link
+    to a point is that point."""
+    where = os.path.realpath(path)
     up = os.path.dirname(where)
     while True:
         manifest = os.path.join(up, MANIFEST)

@@ -173,7 +173,8 @@ std::string first_foreign(const std::string& dir, const std::string& rel_dir, co
       if (!have_manifest)
         return dir + ": the output folder holds " + echo(rel) + what +
                " and no rrr-sim manifest (.rrr-sim): rrr-sim did not write it, or a version "
-               "before the manifest did; delete it or choose another -o";
+               "before the manifest did; choose another -o (delete the folder only if an "
+               "older rrr-sim wrote it)";
       return dir + ": the output folder holds " + echo(rel) + what +
              ", which rrr-sim did not write (its .rrr-sim manifest does not list it); move it "
              "away or choose another -o";

@@ -212,6 +212,12 @@ double read_number(std::istream& in) {
 std::vector<double> read_numbers(std::istream& in) {
   size_t n = 0;
   if (!(in >> n)) throw std::runtime_error("checkpoint: truncated auglag state");
+  // Each number takes at least two characters (a digit and a blank): a larger count than the
+  // rest of the record holds is refused before anything is allocated for it.
+  const std::streamsize left = in.rdbuf()->in_avail();
+  if (left < 0 || n > size_t(left) / 2)
+    throw std::runtime_error("checkpoint: a list of " + std::to_string(n) +
+                             " numbers, more than the rest of the auglag state holds");
   std::vector<double> v(n);
   for (double& x : v) x = read_number(in);
   return v;
@@ -260,8 +266,7 @@ AuglagState deserialise_auglag(const std::string& text) {
   AuglagState s;
   s.rho = read_number(in);
   s.eta = read_number(in);
-  int has_best = 0, outer_feasible = 0;
-  std::string count;
+  std::string count, outer_feasible;
   if (!(in >> count >> outer_feasible))
     throw std::runtime_error("checkpoint: truncated auglag state");
   // Any integer an int holds (a negative one is the value check's to refuse); one beyond is
@@ -277,12 +282,16 @@ AuglagState deserialise_auglag(const std::string& text) {
                (count[0] == '-' ? std::string(", below 0")
                                 : ", above " + std::to_string(std::numeric_limits<int>::max())));
   s.subproblem = int(n);
-  s.outer_feasible = outer_feasible == 1;
+  // A flag other than 0 or 1 (whatever its size) is the value check's to name, from the text.
+  s.outer_feasible = outer_feasible == "1";
   s.lambda = read_numbers(in);
   s.theta_best = read_numbers(in);
   s.outer_theta = read_numbers(in);
+  // As the feasibility flag: any word but 0 reads the individual; the value check names a
+  // flag other than 0 or 1.
+  std::string has_best;
   if (!(in >> has_best)) throw std::runtime_error("checkpoint: truncated auglag state");
-  if (has_best) s.best_feasible = read_individual(in);
+  if (has_best != "0") s.best_feasible = read_individual(in);
   std::vector<std::vector<double>> constraints;
   std::streampos mark = in.tellg();
   // Constraint lines until the GA record's length line (a lone number followed by its text).

@@ -361,6 +361,27 @@ TEST_CASE("report -o inside the folder: only a page report wrote is replaced, ne
   CHECK(slurp(dir + "/.rrr-sim") == listed);
 }
 
+TEST_CASE("report -o into another result folder is refused, nothing written", "[report][cli]") {
+  // The other folder's manifest would not list the page: its next command would refuse it.
+  const std::string a = tmp("report-a"), b = tmp("report-b");
+  fs::remove_all(a);
+  fs::remove_all(b);
+  REQUIRE(rrr_sim("run -q --set trajectory.duration=0.1 -o " + a).status == 0);
+  REQUIRE(rrr_sim("run -q --set trajectory.duration=0.1 -o " + b).status == 0);
+  const std::string manifest = slurp(b + "/.rrr-sim");
+  for (const std::string& page : {b + "/a.html", b + "/pd/a.html"}) {
+    INFO(page);
+    const Outcome o = rrr_sim("report " + a + " -o " + page);
+    CHECK(o.status == 2);
+    CHECK(o.err.find(": inside the result folder ") != std::string::npos);
+    CHECK(std::count(o.err.begin(), o.err.end(), '\n') == 1);
+    CHECK_FALSE(fs::exists(page));
+  }
+  CHECK(slurp(b + "/.rrr-sim") == manifest);
+  // So B's next run still takes its folder.
+  CHECK(rrr_sim("run -q --set trajectory.duration=0.1 -o " + b).status == 0);
+}
+
 TEST_CASE("report: many runs keep to the page's total of frames", "[report][cli]") {
   // 128 runs (60 Monte Carlo draws and the named scenarios, two controllers) of 301 rows: the
   // total of kReportTotalFrames gives each under 100 frames, fewer than a run's rows.

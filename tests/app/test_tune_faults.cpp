@@ -397,11 +397,18 @@ TEST_CASE("Every value a checkpoint holds is checked on --resume: exit 2 naming 
       cases.push_back({"outer feasibility flag 2",
                        with_word(state, lines_after(state, 0, 1), 3, "2"),
                        "the last subproblem's feasibility flag is '2', not 0 or 1", rho_line});
+      cases.push_back({"outer feasibility flag beyond an int",
+                       with_word(state, lines_after(state, 0, 1), 3, "99999999999"),
+                       "the last subproblem's feasibility flag is '99999999999', not 0 or 1",
+                       rho_line});
       // auglag-state's best feasible individual (has_best 1 here): genes, then objective and
       // violation on the next line, then its constraint values.
       REQUIRE(state.compare(lines_after(state, 0, 5), 2, "1\n") == 0);
       cases.push_back({"best-feasible flag 2", with_word(state, lines_after(state, 0, 5), 0, "2"),
                        "the best-feasible flag is '2', not 0 or 1", rho_line + 4});
+      cases.push_back({"best-feasible flag beyond an int",
+                       with_word(state, lines_after(state, 0, 5), 0, "99999999999"),
+                       "the best-feasible flag is '99999999999', not 0 or 1", rho_line + 4});
       const size_t best_values = lines_after(state, 0, 7);
       cases.push_back({"best objective -8", with_word(state, best_values, 0, "-0x1p+3"),
                        "the best feasible individual's objective is -8, below 0", rho_line + 6});
@@ -429,6 +436,17 @@ TEST_CASE("Every value a checkpoint holds is checked on --resume: exit 2 naming 
       CHECK(o.status == 2);
       CHECK(o.err.rfind("error: " + path + ":" + std::to_string(c.line) + ": " + c.says, 0) == 0);
       CHECK(std::count(o.err.begin(), o.err.end(), '\n') == 1);
+    }
+    if (handling == "auglag") {
+      // A list's count beyond what the record holds: refused before anything is allocated
+      // (10^8 numbers took 787 MB and then failed elsewhere; 10^11 threw bad_alloc).
+      spit(path, with_state(good, with_word(state, lines_after(state, 0, 4), 0, "100000000")));
+      const Outcome huge = tune_cli("--resume " + args);
+      INFO(huge.err);
+      CHECK(huge.status == 2);
+      CHECK(huge.err.find("a list of 100000000 numbers, more than the rest of the auglag state "
+                          "holds") != std::string::npos);
+      CHECK(std::count(huge.err.begin(), huge.err.end(), '\n') == 1);
     }
     // A kept least-torque candidate, which only a --pareto point keeps (this tune: none).
     const size_t kept_at = good.find("\nkept 0\n");

@@ -110,7 +110,8 @@ TEST_CASE("Output folder: a user's files, folders and another command's folder a
   const std::string old = tmp("round2");
   REQUIRE(rrr_sim(kRun + " -o " + old).status == 0);
   fs::remove(old + "/.rrr-sim");
-  refused(bin() + " " + kRun + " -o " + old, old, "delete it or choose another -o");
+  refused(bin() + " " + kRun + " -o " + old, old,
+          "choose another -o (delete the folder only if an older rrr-sim wrote it)");
   // A manifest that is not one: refused.
   const std::string bad = tmp("bad-manifest");
   write(bad + "/.rrr-sim", "my notes\n");

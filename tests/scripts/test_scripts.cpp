@@ -257,6 +257,18 @@ TEST_CASE("plot.py reads the result under its lock: held by another it refuses a
                "/figs > /dev/null") == 0);
     fs::remove_all(where + "/figs");
   }
+  // A link to the point is that point (resolved as the kernel does): read under P's lock too.
+  const std::string link = where + "/point-link";
+  fs::create_symlink(fs::absolute(point), link);
+  const int fd = ::open(front.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  REQUIRE(fd >= 0);
+  REQUIRE(::flock(fd, LOCK_EX | LOCK_NB) == 0);
+  CHECK(sh(kScripts + "/plot.py " + link + " --rrr-sim " + kBin + " --out " + where + "/figs 2>" +
+           where + "/plot.err") == 2);
+  CHECK(rrr::test::slurp(where + "/plot.err").find(": another rrr-sim (process ") !=
+        std::string::npos);
+  CHECK_FALSE(fs::exists(where + "/figs"));
+  ::close(fd);
 }
 
 TEST_CASE(
