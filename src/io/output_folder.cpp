@@ -469,7 +469,10 @@ void check_resumable(const std::string& dir) {
   const fs::file_status st = fs::status(dir, ec);
   if (!fs::exists(st))
     throw OutputError("nothing to resume: " + dir + " does not exist; run without --resume");
-  if (fs::is_directory(st) && fs::is_empty(dir, ec) && !ec)
+  if (!fs::is_directory(st)) return;  // prepare_output_dir says what it is
+  // An empty folder that another rrr-sim holds is that one's, just begun: name the writer.
+  ::close(lock_folder(dir));
+  if (fs::is_empty(dir, ec) && !ec)
     throw OutputError("nothing to resume: " + dir + " is an empty folder; run without --resume");
 }
 

@@ -2,6 +2,8 @@
 // Faults of the tuning (issue 12): search spaces without a feasible point, the cache at its
 // limit, the best feasible individual, exceptions on worker threads, broken checkpoints,
 // optimisers that return infeasible points, stop requests and errors under MPI.
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -558,6 +560,16 @@ TEST_CASE("tune --resume of a missing or empty folder is refused: nothing to res
           "error: nothing to resume: " + empty + " is an empty folder; run without --resume\n");
     CHECK(std::filesystem::is_empty(empty));
   }
+  // An empty folder another rrr-sim holds (a tune just begun, nothing written yet) is that
+  // one's: the refusal names the writer, as on any folder it holds.
+  const int fd = ::open(empty.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  REQUIRE(fd >= 0);
+  REQUIRE(::flock(fd, LOCK_EX | LOCK_NB) == 0);
+  const Outcome held = tune_cli("--population 4 --generations 1 --resume -o " + empty);
+  CHECK(held.status == 2);
+  CHECK(held.err == "error: " + empty + ": another rrr-sim (process " + std::to_string(::getpid()) +
+                        ") is writing this folder; wait for it to end or choose another -o\n");
+  ::close(fd);
   // A tune killed before its manifest's first rename leaves only the temporary: started over.
   const std::string first = tmp("resume-first"), killed = tmp("resume-killed");
   std::filesystem::remove_all(killed);
