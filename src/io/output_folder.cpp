@@ -173,7 +173,8 @@ std::string first_foreign(const std::string& dir, const std::string& rel_dir, co
       if (!have_manifest)
         return dir + ": the output folder holds " + echo(rel) + what +
                " and no rrr-sim manifest (.rrr-sim): rrr-sim did not write it, or a version "
-               "before the manifest did; delete it or choose another -o";
+               "before the manifest did; choose another -o (delete the folder only if an "
+               "older rrr-sim wrote it)";
       return dir + ": the output folder holds " + echo(rel) + what +
              ", which rrr-sim did not write (its .rrr-sim manifest does not list it); move it "
              "away or choose another -o";
@@ -468,7 +469,10 @@ void check_resumable(const std::string& dir) {
   const fs::file_status st = fs::status(dir, ec);
   if (!fs::exists(st))
     throw OutputError("nothing to resume: " + dir + " does not exist; run without --resume");
-  if (fs::is_directory(st) && fs::is_empty(dir, ec) && !ec)
+  if (!fs::is_directory(st)) return;  // prepare_output_dir says what it is
+  // An empty folder that another rrr-sim holds is that one's, just begun: name the writer.
+  ::close(lock_folder(dir));
+  if (fs::is_empty(dir, ec) && !ec)
     throw OutputError("nothing to resume: " + dir + " is an empty folder; run without --resume");
 }
 

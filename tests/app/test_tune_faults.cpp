@@ -2,6 +2,8 @@
 // Faults of the tuning (issue 12): search spaces without a feasible point, the cache at its
 // limit, the best feasible individual, exceptions on worker threads, broken checkpoints,
 // optimisers that return infeasible points, stop requests and errors under MPI.
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -397,11 +399,18 @@ TEST_CASE("Every value a checkpoint holds is checked on --resume: exit 2 naming 
       cases.push_back({"outer feasibility flag 2",
                        with_word(state, lines_after(state, 0, 1), 3, "2"),
                        "the last subproblem's feasibility flag is '2', not 0 or 1", rho_line});
+      cases.push_back({"outer feasibility flag beyond an int",
+                       with_word(state, lines_after(state, 0, 1), 3, "99999999999"),
+                       "the last subproblem's feasibility flag is '99999999999', not 0 or 1",
+                       rho_line});
       // auglag-state's best feasible individual (has_best 1 here): genes, then objective and
       // violation on the next line, then its constraint values.
       REQUIRE(state.compare(lines_after(state, 0, 5), 2, "1\n") == 0);
       cases.push_back({"best-feasible flag 2", with_word(state, lines_after(state, 0, 5), 0, "2"),
                        "the best-feasible flag is '2', not 0 or 1", rho_line + 4});
+      cases.push_back({"best-feasible flag beyond an int",
+                       with_word(state, lines_after(state, 0, 5), 0, "99999999999"),
+                       "the best-feasible flag is '99999999999', not 0 or 1", rho_line + 4});
       const size_t best_values = lines_after(state, 0, 7);
       cases.push_back({"best objective -8", with_word(state, best_values, 0, "-0x1p+3"),
                        "the best feasible individual's objective is -8, below 0", rho_line + 6});
@@ -429,6 +438,17 @@ TEST_CASE("Every value a checkpoint holds is checked on --resume: exit 2 naming 
       CHECK(o.status == 2);
       CHECK(o.err.rfind("error: " + path + ":" + std::to_string(c.line) + ": " + c.says, 0) == 0);
       CHECK(std::count(o.err.begin(), o.err.end(), '\n') == 1);
+    }
+    if (handling == "auglag") {
+      // A list's count beyond what the record holds: refused before anything is allocated
+      // (10^8 numbers took 787 MB and then failed elsewhere; 10^11 threw bad_alloc).
+      spit(path, with_state(good, with_word(state, lines_after(state, 0, 4), 0, "100000000")));
+      const Outcome huge = tune_cli("--resume " + args);
+      INFO(huge.err);
+      CHECK(huge.status == 2);
+      CHECK(huge.err.find("a list of 100000000 numbers, more than the rest of the auglag state "
+                          "holds") != std::string::npos);
+      CHECK(std::count(huge.err.begin(), huge.err.end(), '\n') == 1);
     }
     // A kept least-torque candidate, which only a --pareto point keeps (this tune: none).
     const size_t kept_at = good.find("\nkept 0\n");
@@ -540,6 +560,16 @@ TEST_CASE("tune --resume of a missing or empty folder is refused: nothing to res
           "error: nothing to resume: " + empty + " is an empty folder; run without --resume\n");
     CHECK(std::filesystem::is_empty(empty));
   }
+  // An empty folder another rrr-sim holds (a tune just begun, nothing written yet) is that
+  // one's: the refusal names the writer, as on any folder it holds.
+  const int fd = ::open(empty.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  REQUIRE(fd >= 0);
+  REQUIRE(::flock(fd, LOCK_EX | LOCK_NB) == 0);
+  const Outcome held = tune_cli("--population 4 --generations 1 --resume -o " + empty);
+  CHECK(held.status == 2);
+  CHECK(held.err == "error: " + empty + ": another rrr-sim (process " + std::to_string(::getpid()) +
+                        ") is writing this folder; wait for it to end or choose another -o\n");
+  ::close(fd);
   // A tune killed before its manifest's first rename leaves only the temporary: started over.
   const std::string first = tmp("resume-first"), killed = tmp("resume-killed");
   std::filesystem::remove_all(killed);
