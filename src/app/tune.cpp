@@ -44,7 +44,7 @@ void write_tuned(const std::string& dir, const Config& config, const ga::Problem
   if (x.size() != space.dimension() || !space.feasible(x)) return;
   Config tuned = config;
   tuned.tuning.threads = 0;  // the thread count never changes a result: keep the default
-  const std::string name = controller + "_tuned";
+  const std::string name = tuned_controller_name(controller);
   for (auto& k : tuned.controllers)
     if (k.name == controller) k = with_candidate(k, name, layout.decode(x));
   tuned.tuning.controller = name;
@@ -335,7 +335,7 @@ TuneOutcome tune(const Config& config, const TuneOptions& opt) {
   // interface.md's row names for the paper's fuzzy PD; an imported controller's rows carry
   // its own name, as its `_level1` row and tuned.yaml do.
   const std::string tuned_row =
-      fuzzy.type == ControllerType::Fis ? fuzzy.name + "_tuned" : "fuzzy_pd_tuned";
+      fuzzy.type == ControllerType::Fis ? tuned_controller_name(fuzzy.name) : "fuzzy_pd_tuned";
   const ControllerConfig tuned = with_candidate(fuzzy, tuned_row, best);
   rows.push_back(run_controller(a, tuned, nullptr, false));
   // Robust tuning: the PD and the tuned fuzzy PD in every further scenario too.

@@ -328,14 +328,15 @@ struct Checker {
     for (size_t k = 0; k < controllers.size() && tuned == controllers.size(); ++k)
       if (controllers[k].name == t.controller) tuned = k;
     if (tuned == controllers.size()) return;  // no such controller: the tune says so
-    const std::string name = t.controller + "_tuned";
+    const std::string name = tuned_controller_name(t.controller);
     const std::string own = "controllers." + std::to_string(tuned) + ".name";
     if (name.size() > kMaxNameChars) {
+      const size_t suffix = name.size() - t.controller.size();
       fail(blamed({"tuning.controller", own}),
            "'" + t.controller + "' is too long to tune: tuned.yaml names the tuned controller '" +
-               t.controller + "_tuned', longer than " + std::to_string(kMaxNameChars) +
+               name + "', longer than " + std::to_string(kMaxNameChars) +
                " characters (a controller's name may have at most " +
-               std::to_string(kMaxNameChars - 6) + " to be tuned)");
+               std::to_string(kMaxNameChars - suffix) + " to be tuned)");
       return;
     }
     for (size_t k = 0; k < controllers.size(); ++k)

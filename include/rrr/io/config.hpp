@@ -213,6 +213,12 @@ const std::string& embedded_config_text();
 Config load_default_config(const std::vector<std::string>& overrides,
                            ConfigUse use = ConfigUse::Everything);
 
+/// The name `tune` gives the tuned controller in tuned.yaml (and an imported controller's
+/// tuned summary rows): `<name>_tuned`. The config checks hold it to the name rules.
+inline std::string tuned_controller_name(const std::string& name) {
+  return name + "_tuned";
+}
+
 /// The fully resolved config as YAML: every key, numbers in full precision.
 std::string resolved_config_yaml(const Config& config);
 
