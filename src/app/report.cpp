@@ -453,14 +453,12 @@ ReportOutcome report(const ReportOptions& options) {
   // Outside the folder, not into another result folder: that one's manifest would not list
   // the page, and its next command would refuse the folder for it (docs/files.md).
   if (rel.empty() && out.path != "-") {
-    const fs::path page_folder = fs::weakly_canonical(fs::absolute(out.path)).parent_path();
-    for (fs::path up = page_folder; !up.empty(); up = up.parent_path()) {
-      if (fs::exists(fs::symlink_status(up / ".rrr-sim")))
-        throw OutputError(out.path + ": inside the result folder " + up.string() +
-                          " (its .rrr-sim manifest would not list the page): report that "
-                          "folder itself, or choose -o outside it");
-      if (up == up.root_path()) break;
-    }
+    // The page itself resolved (a link to a page in such a folder is found too).
+    const std::string other = result_folder_around(out.path);
+    if (!other.empty())
+      throw OutputError(out.path + ": inside the result folder " + other +
+                        " (its .rrr-sim manifest would not list the page): report that "
+                        "folder itself, or choose -o outside it");
   }
   // Outside the folder no manifest speaks for the file: an existing one is replaced only when
   // it is a page rrr-sim report wrote (docs/files.md), never a file of the user's.

@@ -464,6 +464,14 @@ OutputFolder::~OutputFolder() {
   ::close(state_->fd);  // releases the flock
 }
 
+std::string result_folder_around(const std::string& path) {
+  for (fs::path up = resolved(path); !up.empty(); up = up.parent_path()) {
+    if (fs::exists(fs::symlink_status(up / kManifestName))) return up.string();
+    if (up == up.root_path()) break;
+  }
+  return "";
+}
+
 void check_resumable(const std::string& dir) {
   std::error_code ec;
   const fs::file_status st = fs::status(dir, ec);

@@ -61,6 +61,11 @@ OutputFolder prepare_output_dir(const std::string& dir, const std::string& comma
 /// temporary): there is nothing to resume, and a fresh tune would pass for a resumed one.
 void check_resumable(const std::string& dir);
 
+/// The nearest folder at or above `path` (resolved as the kernel resolves it, links followed)
+/// that holds an rrr-sim manifest, the result folder a file written at path would lie in; ""
+/// when there is none.
+std::string result_folder_around(const std::string& path);
+
 /// For a later writer into a finished folder (scripts/plot.py's plots/, `rrr-sim report`'s
 /// report.html): locks dir and adds `entries` (paths relative to dir, a folder's with its
 /// files) to its manifest, or throws OutputError when dir has no manifest, another process
