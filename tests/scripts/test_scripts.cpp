@@ -28,6 +28,14 @@ int sh(const std::string& command) {
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
 }
 
+/// Whether plot.py's packages are installed; a missing peer (a failure under CI=true) if not.
+bool have_matplotlib() {
+  if (sh("/usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null") == 0) return true;
+  rrr::test::missing_peer(
+      "python3-matplotlib not installed: plots not checked (scripts/setup.sh --test)");
+  return false;
+}
+
 std::string tmp(const std::string& name) {
   const std::string d =
       std::string(TEST_TMP_DIR) + "/scripts-" + std::to_string(::getpid()) + "-" + name;
@@ -56,11 +64,7 @@ const std::string kScripts = std::string(RRR_SOURCE_DIR) + "/scripts";
 }  // namespace
 
 TEST_CASE("plot.py draws every figure of a run and a tune as PNG and SVG", "[scripts]") {
-  if (sh("/usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null") != 0) {
-    rrr::test::missing_peer(
-        "python3-matplotlib not installed: plots not checked (scripts/setup.sh --test)");
-    return;
-  }
+  if (!have_matplotlib()) return;
   const std::string run = tmp("run"), tune = tmp("tune");
   REQUIRE(sh(kBin + " run -q -o " + run + " --set trajectory.duration=0.5") == 0);
   REQUIRE(sh(kBin + " tune -q -o " + tune +
@@ -90,11 +94,7 @@ TEST_CASE("plot.py draws every figure of a run and a tune as PNG and SVG", "[scr
 }
 
 TEST_CASE("plot.py of a --pareto point: into it refused, naming its Pareto folder", "[scripts]") {
-  if (sh("/usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null") != 0) {
-    rrr::test::missing_peer(
-        "python3-matplotlib not installed: plots not checked (scripts/setup.sh --test)");
-    return;
-  }
+  if (!have_matplotlib()) return;
   // P/pareto/k has no manifest of its own (P's lists it): its plots/ would be P's to list.
   const std::string front = tmp("point-front"), point = front + "/pareto/0";
   fs::remove_all(front);
@@ -116,11 +116,7 @@ TEST_CASE("plot.py of a --pareto point: into it refused, naming its Pareto folde
 }
 
 TEST_CASE("plot.py on a tune that found nothing says so, without a traceback", "[scripts]") {
-  if (sh("/usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null") != 0) {
-    rrr::test::missing_peer(
-        "python3-matplotlib not installed: plots not checked (scripts/setup.sh --test)");
-    return;
-  }
+  if (!have_matplotlib()) return;
   // A tune under a torque bound no candidate meets: history.csv's best_* cells are empty.
   const std::string dir = tmp("nothing-found");
   fs::remove_all(dir);
@@ -138,11 +134,7 @@ TEST_CASE("plot.py on a tune that found nothing says so, without a traceback", "
 
 TEST_CASE("plot.py on a tune's history of the header alone says so, without a traceback",
           "[scripts]") {
-  if (sh("/usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null") != 0) {
-    rrr::test::missing_peer(
-        "python3-matplotlib not installed: plots not checked (scripts/setup.sh --test)");
-    return;
-  }
+  if (!have_matplotlib()) return;
   // An NLopt tune writes history.csv's header at its start: one killed before its first batch
   // leaves the header alone. Here a finished tune's history cut back to that.
   const std::string dir = tmp("header-only");
@@ -182,12 +174,6 @@ void refused(const std::string& command, const std::string& dir, const std::stri
   CHECK(snapshot(dir) == before);
 }
 
-bool have_matplotlib() {
-  if (sh("/usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null") == 0) return true;
-  rrr::test::missing_peer(
-      "python3-matplotlib not installed: plots not checked (scripts/setup.sh --test)");
-  return false;
-}
 }  // namespace
 
 TEST_CASE("plot.py --out inside the result: only a missing or empty folder or one of its figures",
@@ -296,11 +282,7 @@ TEST_CASE(
 }
 
 TEST_CASE("plot.py --out outside the result replaces only the figures it wrote", "[scripts]") {
-  if (sh("/usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null") != 0) {
-    rrr::test::missing_peer(
-        "python3-matplotlib not installed: plots not checked (scripts/setup.sh --test)");
-    return;
-  }
+  if (!have_matplotlib()) return;
   const std::string where = tmp("out"), run = where + "/run";
   fs::create_directories(where);
   REQUIRE(sh(kBin + " run -q -o " + run + " --set trajectory.duration=0.3 > /dev/null") == 0);
@@ -426,11 +408,7 @@ TEST_CASE(
 
 TEST_CASE("plot.py on a tune folder without python3-yaml says what to install, exit 2",
           "[scripts]") {
-  if (sh("/usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null") != 0) {
-    rrr::test::missing_peer(
-        "python3-matplotlib not installed: plots not checked (scripts/setup.sh --test)");
-    return;
-  }
+  if (!have_matplotlib()) return;
   // A module yaml first on the path that fails to import as a missing one does: the
   // convergence plot's axis would be the wrong objective's without PyYAML, so it is needed.
   const std::string dir = tmp("no-yaml"), fake = dir + "-python";
@@ -456,11 +434,7 @@ TEST_CASE("plot.py on a tune folder without python3-yaml says what to install, e
 
 TEST_CASE("plot.py without --rrr-sim and without a build beside it uses rrr-sim on PATH",
           "[scripts]") {
-  if (sh("/usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null") != 0) {
-    rrr::test::missing_peer(
-        "python3-matplotlib not installed: plots not checked (scripts/setup.sh --test)");
-    return;
-  }
+  if (!have_matplotlib()) return;
   // plot.py copied where no ../build/rrr-sim lies beside it; on PATH an rrr-sim that notes
   // each call and hands it to the real one.
   const std::string where = tmp("path"), run = where + "/run";
