@@ -18,8 +18,9 @@ controllers:
     kp: 10.0
     kd: 1.0
     inference: {centroid: matlab, samples: 101}
-# `rrr-sim tune configs/my_flc.yaml` tunes my_flc's scaling (its sets are the file's own:
-# only the scaling is tunable), the three factors from a quarter to four times level 1's.
+# `rrr-sim tune configs/my_flc.yaml` tunes my_flc's scaling, the three factors from a quarter
+# to four times level 1's; `--set tuning.genes=[scaling,mf]` tunes its sets too, `rules` and
+# `weights` its rule table (docs/tuning.md).
 tuning:
   controller: my_flc
   genes: scaling

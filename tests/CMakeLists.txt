@@ -64,6 +64,7 @@ add_executable(rrr-tests
                io/test_output_folder_plots.cpp
                io/test_output_folder_trees.cpp
                io/test_results.cpp
+               io/test_torques_columns.cpp
                io/test_text_sink.cpp
                model/test_dynamics.cpp
                model/test_joint_acceleration.cpp

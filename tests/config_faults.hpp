@@ -153,7 +153,7 @@ inline const std::vector<ConfigFault>& config_faults() {
        "tuning.monte_carlo.vary_noise_seed must be true or false"},
       {"tuning:\n  scenario_fitness: median\n", "x.yaml:2:21", "must be one of worst | mean"},
 
-      // ---- issue 12 (configs, outputs, messages) ----
+      // ---- configs, outputs and messages ----
       {"manipulator:\n  l1: 0.4\n  l1: 0.5\n", "x.yaml:3:3",
        "manipulator.l1 is given twice (lines 2 and 3)"},
       {"controllers:\n  - {name: a, type: pd, kp: 1, kp: 2}\n", "x.yaml:2:32",
@@ -182,8 +182,8 @@ inline const std::vector<ConfigFault>& config_faults() {
       {"controllers:\n  - {name: f, type: fuzzy_pd, inference: {samples: 2000000000}}\n",
        "x.yaml:2:52",
        "controllers.0.inference.samples must be at most 100000 centroid points (got 2000000000: "},
-      // ---- end of issue 12 ----
-      // ---- issue 12a (tuning): faults of the search space ----
+      // ---- end of configs, outputs and messages ----
+      // ---- tuning: faults of the search space ----
       {"tuning:\n  bits: 1\n", "x.yaml:2:9", "tuning.bits must be 0 (real-coded) or >= 2"},
 
       // Names that would collide in the run folder: with its own files, with each other (on a
@@ -248,7 +248,7 @@ inline const std::vector<ConfigFault>& config_faults() {
   return faults;
 }
 
-// ---- review of issue 21: the names a tune derives (tuned.yaml's `<name>_tuned`) ----
+// ---- the names a tune derives (tuned.yaml's `<name>_tuned`) ----
 // Configs that load for a run (and so as a tuned.yaml, which `run DIR/tuned.yaml` and a Pareto
 // point's reproduction load) but that `rrr-sim tune` refuses at load (ConfigUse::Tune): the
 // tuned.yaml it would write could not be loaded.
@@ -270,7 +270,7 @@ inline const std::vector<ConfigFault>& tune_config_faults() {
   return faults;
 }
 
-// ---- issue 12a (tuning): command-line faults of `rrr-sim tune` ----
+// ---- tuning: command-line faults of `rrr-sim tune` ----
 // Each must exit 2 with a message naming the flag and its rule, and write nothing.
 struct CliFault {
   std::string args;  ///< after `rrr-sim tune -q`
@@ -287,10 +287,10 @@ inline const std::vector<CliFault>& tune_cli_faults() {
       {"--seed 99999999999", "--seed: must be an integer from 0 to 2147483647 (got 99999999999)"},
       {"--threads -3", "--threads: must be an integer from 0 (all cores) to 100000 (got -3)"},
       {"--generations 0", "--generations: must be an integer from 1 to 100000000 (got 0)"},
-      // ---- review of issue 13: the flag the user typed, not a --set it became ----
+      // ---- the flag the user typed, not a --set it became ----
       {"--algorithm simplex", "error: --algorithm: simplex not in {ga,isres,"},
       {"--set tuning.bits=1", "tuning.bits must be 0 (real-coded) or >= 2"},
-      // ---- review of issue 12: a --set is blamed for what it set, escaped and cut ----
+      // ---- a --set is blamed for what it set, escaped and cut ----
       {"--set tuning.population=2",
        "error: --set tuning.population=2: tuning.population must be larger than tuning.elite "
        "(elite 2, population 2)"},
@@ -299,7 +299,7 @@ inline const std::vector<CliFault>& tune_cli_faults() {
        "population (elite 100, population"},
       {"--set \"tuning.x$(printf '\\033')=1\"",
        "--set tuning.x\\x1b=1: tuning.x\\x1b is not a known key"},
-      // ---- review of issue 21: a --set that makes tuned.yaml's name another controller's ----
+      // ---- a --set that makes tuned.yaml's name another controller's ----
       {"--set controllers.0.name=fuzzy_pd_tuned",
        "error: --set controllers.0.name=fuzzy_pd_tuned: controllers.0.name 'fuzzy_pd_tuned' is "
        "the name tuned.yaml gives the tuned 'fuzzy_pd' (fuzzy_pd_tuned): rename this controller"},

@@ -32,7 +32,7 @@ struct Results {
 Results results_of(rrr::RunOutcome&& outcome) {
   Results out;
   for (rrr::ControllerRun& r : outcome.runs) {
-    const bool fuzzy = rrr::has_fuzzy_columns(outcome.resolved, r.name);
+    const rrr::FuzzyColumns fuzzy = rrr::fuzzy_columns(outcome.resolved, r.name);
     out.runs.push_back({r.name, r.result.status, r.result.complete, rrr::trajectory_table(r.result),
                         rrr::torques_table(r.result, fuzzy)});
     r.result.samples = {};  // the tables hold them now

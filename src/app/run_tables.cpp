@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 
 namespace rrr {
@@ -10,7 +11,7 @@ namespace rrr {
 namespace {
 
 /// Parses CSV text as it is appended: the first line names the columns, every further line
-/// holds one number per column.
+/// holds one number per column or an empty cell (NaN: a value its controller does not have).
 class TableSink final : public TextSink {
  public:
   TableSink(RunTable& table, size_t rows) : table_(table), rows_(rows) {}
@@ -48,6 +49,11 @@ class TableSink final : public TextSink {
       return;
     }
     for (auto& column : table_.columns) {
+      if (p == end || *p == ',') {  // an empty cell: a value the controller does not have
+        column.push_back(std::numeric_limits<double>::quiet_NaN());
+        p += (p < end);
+        continue;
+      }
       double v = 0.0;
       const auto [next, ec] = std::from_chars(p, end, v);
       if (ec != std::errc()) throw std::logic_error("run table: a row is not numbers");
@@ -74,7 +80,7 @@ RunTable trajectory_table(const SimulationResult& r) {
   return table_of(r.samples.size(), [&](TextSink& out) { write_trajectory_csv(out, r); });
 }
 
-RunTable torques_table(const SimulationResult& r, bool fuzzy) {
+RunTable torques_table(const SimulationResult& r, const FuzzyColumns& fuzzy) {
   return table_of(r.samples.size(), [&](TextSink& out) { write_torques_csv(out, r, fuzzy); });
 }
 

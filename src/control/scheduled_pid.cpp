@@ -19,11 +19,11 @@ double ScheduledPid::torque(const ActuatorSignal& s, FuzzyTrace& trace) const {
   fis_input_values(scaling_, FisInputs::defaults(2), fis_, s, x, trace);
   fis_.evaluate(x, y);
   auto effective = [&](double k, int o, double gain) { return o < 0 ? k : k + gain * y[o]; };
-  const double kp = effective(g_.kp, g_.dkp, g_.gp);
-  const double kd = effective(g_.kd, g_.dkd, g_.gd);
+  trace.kp_eff = effective(g_.kp, g_.dkp, g_.gp);
+  trace.kd_eff = effective(g_.kd, g_.dkd, g_.gd);
   trace.ki_eff = effective(g_.ki, g_.dki, g_.gi);
   trace.u_hat = y[0];
-  return kp * s.e + kd * s.de;
+  return trace.kp_eff * s.e + trace.kd_eff * s.de;
 }
 
 }  // namespace rrr

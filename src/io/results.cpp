@@ -39,6 +39,11 @@ class Row {
   void vec(const Vec3& v) {
     for (int i = 0; i < 3; ++i) (*this)(v(i));
   }
+  /// An empty cell: a value the row's controller does not have.
+  void empty() {
+    if (!first_) *end_++ = ',';
+    first_ = false;
+  }
 
  private:
   TextSink& out_;
@@ -93,9 +98,26 @@ void write_trajectory_csv(TextSink& out, const SimulationResult& r) {
   }
 }
 
-void write_torques_csv(TextSink& out, const SimulationResult& r, bool fuzzy) {
+void write_torques_csv(TextSink& out, const SimulationResult& r, const FuzzyColumns& fuzzy) {
+  // Each group of three columns: its header and its value at actuator i of a sample, or no
+  // value (an empty cell) for a signal the FIS does not read.
+  struct Group {
+    const char* name;
+    bool shown, has_value;
+    double FuzzyTrace::*value;
+  };
+  const Group groups[] = {
+      {"e_hat", fuzzy.any && (fuzzy.error || !fuzzy.gains), fuzzy.error, &FuzzyTrace::e_hat},
+      {"de_hat", fuzzy.any && (fuzzy.rate || !fuzzy.gains), fuzzy.rate, &FuzzyTrace::de_hat},
+      {"u_hat", fuzzy.any && fuzzy.output, true, &FuzzyTrace::u_hat},
+      {"z_hat", fuzzy.any && fuzzy.integral, true, &FuzzyTrace::z_hat},
+      {"kp_eff", fuzzy.gains, true, &FuzzyTrace::kp_eff},
+      {"ki_eff", fuzzy.gains, true, &FuzzyTrace::ki_eff},
+      {"kd_eff", fuzzy.gains, true, &FuzzyTrace::kd_eff}};
   out.append("t,tau1,tau2,tau3,e1,e2,e3,de1,de2,de3");
-  if (fuzzy) out.append(",e_hat1,e_hat2,e_hat3,de_hat1,de_hat2,de_hat3,u_hat1,u_hat2,u_hat3");
+  for (const Group& g : groups)
+    if (g.shown)
+      for (const char* k : {"1", "2", "3"}) out.append(std::string(",") + g.name + k);
   out.append(sensed_header(r));
   out.append("\n");
   for (const Sample& x : r.samples) {
@@ -104,28 +126,46 @@ void write_torques_csv(TextSink& out, const SimulationResult& r, bool fuzzy) {
     row.vec(x.control.tau);
     row.vec(x.control.e);
     row.vec(x.control.de);
-    if (fuzzy) {
-      for (const auto& f : x.control.fuzzy) row(f.e_hat);
-      for (const auto& f : x.control.fuzzy) row(f.de_hat);
-      for (const auto& f : x.control.fuzzy) row(f.u_hat);
-    }
+    for (const Group& g : groups)
+      if (g.shown)
+        for (const FuzzyTrace& f : x.control.fuzzy) g.has_value ? row(f.*g.value) : row.empty();
     sensed_columns(r, x, row);
   }
 }
 
-bool has_fuzzy_columns(const Config& resolved, const std::string& run_name) {
-  bool fuzzy = false;  // the controller of "name" or "name@scenario"
-  for (const auto& k : resolved.controllers)
-    if (k.name == run_name.substr(0, run_name.find('@')))
-      fuzzy = k.type == ControllerType::FuzzyPd || k.type == ControllerType::Fis;
-  return fuzzy;
+FuzzyColumns fuzzy_columns(const Config& resolved, const std::string& run_name) {
+  FuzzyColumns columns;  // the controller of "name" or "name@scenario"
+  for (const auto& k : resolved.controllers) {
+    if (k.name != run_name.substr(0, run_name.find('@'))) continue;
+    switch (k.type) {
+      case ControllerType::FuzzyPd:
+        columns = kFuzzyPdColumns;
+        break;
+      case ControllerType::Fis: {
+        const FisInputs in = fis_inputs(k);
+        columns = {true,
+                   in.reads(FisSignal::Error),
+                   in.reads(FisSignal::Rate),
+                   in.reads(FisSignal::Integral),
+                   true,
+                   false};
+        break;
+      }
+      case ControllerType::FisPid:
+        columns = {true, true, true, false, false, true};
+        break;
+      default:
+        break;
+    }
+  }
+  return columns;
 }
 
 std::string trajectory_csv(const SimulationResult& r) {
   return to_string([&](TextSink& out) { write_trajectory_csv(out, r); });
 }
 
-std::string torques_csv(const SimulationResult& r, bool fuzzy) {
+std::string torques_csv(const SimulationResult& r, const FuzzyColumns& fuzzy) {
   return to_string([&](TextSink& out) { write_torques_csv(out, r, fuzzy); });
 }
 
@@ -181,7 +221,7 @@ void write_run_files(const std::string& dir, const Config& resolved,
       for (const auto& [tmp, final_path] : staged) discard_temporary(tmp);
       throw;
     }
-    const bool fuzzy = has_fuzzy_columns(resolved, c.name);
+    const FuzzyColumns fuzzy = fuzzy_columns(resolved, c.name);
     // The two large tables stream into their temporaries; the small files are strings.
     stage(sub + "/trajectory.csv", [&](TextSink& out) { write_trajectory_csv(out, c.result); });
     stage(sub + "/torques.csv", [&](TextSink& out) { write_torques_csv(out, c.result, fuzzy); });

@@ -77,7 +77,7 @@ TEST_CASE("Sensing present but ideal changes no figure of today's files", "[sens
     REQUIRE_FALSE(a.sensed);
     REQUIRE(b.sensed);
     CHECK(drop_last_columns(trajectory_csv(b), 6) == trajectory_csv(a));
-    CHECK(drop_last_columns(torques_csv(b, true), 6) == torques_csv(a, true));
+    CHECK(drop_last_columns(torques_csv(b, kFuzzyPdColumns), 6) == torques_csv(a, kFuzzyPdColumns));
     CHECK(b.rhs_evals == a.rhs_evals);
   }
   // The resolved config without sensing or friction carries neither key.

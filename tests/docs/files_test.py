@@ -6,8 +6,10 @@ default config and configs/sensing.yaml), a short `tune`, a short `tune --pareto
 order, with the documented one:
 
 - a `### `...FILE`` section's table: the backticked names of each row's first cell, in order;
-  rows whose meaning starts "fuzzy_pd only" are the fuzzy PD's, "with a `sensing` block only"
-  a run with sensing's, "with an integral only" a PID's (the PD without sensing has none);
+  a row whose meaning starts with a KINDS marker ("fuzzy_pd only", "a fuzzy controller only",
+  "with a `sensing` block only", "with an integral only", ...) is written only by that kind of
+  run (a PD, a fuzzy PD with and without sensing, a PID, a fis_pid and a fis with an integral
+  input are run);
 - tune's summary.csv, documented as the run summary's columns, has the run's header;
 - summary.json: the keys of the documented block are those of the file (top level and a
   controller's entry);
@@ -28,9 +30,18 @@ rrr_sim, source, scratch = (os.path.abspath(a) for a in sys.argv[1:4])
 # A short case: enough samples for every file, a fraction of a second per run.
 SHORT = ["--set", "trajectory.duration=0.2"]
 FAST_TUNE = ["--population", "4", "--generations", "1"]
-FUZZY_ONLY = "fuzzy_pd only"
-SENSING_ONLY = "with a `sensing` block only"
-INTEGRAL_ONLY = "with an integral only"
+# A row whose meaning starts with one of these is written only by the kind of run it names.
+KINDS = {
+    "fuzzy_pd only": "fuzzy_pd",
+    "a fuzzy controller only": "fuzzy",
+    "a `fuzzy_pd` or `fis` only": "fuzzy_output",
+    "a `fis` reading the integral only": "fis_integral",
+    "a `fis_pid` only": "fis_pid",
+    "with a `sensing` block only": "sensing",
+    "with an integral only": "integral",
+    "with a `fis_pid` integral only": "fis_pid_integral",
+}
+FUZZY_PD = {"fuzzy_pd", "fuzzy", "fuzzy_output"}
 
 
 def sections(text):
@@ -49,18 +60,13 @@ def sections(text):
     return found
 
 
-def documented_columns(rows, fuzzy, sensing, integral=False):
-    """The columns of a file's table (its header row dropped), for the given kind of run."""
+def documented_columns(rows, kinds):
+    """The columns of a file's table (its header row dropped) for a run of the given kinds."""
     columns = []
     for cells in rows[1:]:
-        meaning = cells[1]
-        if meaning.startswith(FUZZY_ONLY) and not fuzzy:
-            continue
-        if meaning.startswith(SENSING_ONLY) and not sensing:
-            continue
-        if meaning.startswith(INTEGRAL_ONLY) and not integral:
-            continue
-        columns += re.findall(r"`([^`]+)`", cells[0])
+        marker = next((m for m in KINDS if cells[1].startswith(m)), None)
+        if marker is None or KINDS[marker] in kinds:
+            columns += re.findall(r"`([^`]+)`", cells[0])
     return columns
 
 
@@ -93,6 +99,14 @@ def main():
         cwd=work)
     run("run", "-q", "--set", "controllers=[{name: pid, type: pid, ki: 1}]", "-o", "pid", *SHORT,
         cwd=work)
+    gains = os.path.join(source, "configs", "baseline_gains.fis")
+    run("run", "-q", "--set", f"controllers=[{{name: s, type: fis_pid, file: {gains}, kp: 80,"
+        " ki: 80, kd: 8, schedule: {kp: dKp, ki: dKi, kd: dKd}, scaling: {se: 10, sce: 1}}]",
+        "-o", "fis_pid", *SHORT, cwd=work)
+    flc = os.path.join(source, "configs", "my_flc.fis")
+    run("run", "-q", "--set", f"controllers=[{{name: f, type: fis, file: {flc},"
+        " inputs: [error, integral], scaling: {se: 10, si: 40, su: 2}}]", "-o", "fis_i", *SHORT,
+        cwd=work)
     run("tune", "-q", "-o", "tune", *FAST_TUNE, *SHORT, cwd=work)
     run("tune", "-q", "--pareto", "2", "-o", "front", *FAST_TUNE, *SHORT, cwd=work)
     run("workspace", "--grid", "5", "-o", "workspace.csv", cwd=work)
@@ -102,19 +116,21 @@ def main():
     # The run files: PD and fuzzy PD without sensing, the fuzzy PD with it, a PID.
     for name in ["trajectory.csv", "torques.csv"]:
         rows = doc.get(f"`DIR/NAME/{name}`", [])
-        for folder, fuzzy, sensing, integral in [("run/pd", False, False, False),
-                                                 ("run/fuzzy_pd", True, False, False),
-                                                 ("sensing/fuzzy_pd", True, True, False),
-                                                 ("pid/pid", False, False, True)]:
+        for folder, kinds in [("run/pd", set()), ("run/fuzzy_pd", FUZZY_PD),
+                              ("sensing/fuzzy_pd", FUZZY_PD | {"sensing"}),
+                              ("pid/pid", {"integral"}),
+                              ("fis_pid/s", {"fuzzy", "fis_pid", "fis_pid_integral"}),
+                              ("fis_i/f", {"fuzzy", "fuzzy_output", "fis_integral",
+                                           "integral"})]:
             compare(f"{folder}/{name}", header(os.path.join(work, folder, name)),
-                    documented_columns(rows, fuzzy, sensing, integral))
-    summary = documented_columns(doc.get("`DIR/summary.csv`", []), True, True)
+                    documented_columns(rows, kinds))
+    summary = documented_columns(doc.get("`DIR/summary.csv`", []), set(KINDS.values()))
     compare("run/summary.csv", header(os.path.join(work, "run", "summary.csv")), summary)
     compare("tune/summary.csv", header(os.path.join(work, "tune", "summary.csv")), summary)
     compare("tune/history.csv", header(os.path.join(work, "tune", "history.csv")),
-            documented_columns(doc.get("`DIR/history.csv`", []), True, True))
+            documented_columns(doc.get("`DIR/history.csv`", []), set(KINDS.values())))
     compare("front/pareto.csv", header(os.path.join(work, "front", "pareto.csv")),
-            documented_columns(doc.get("`DIR/pareto.csv`", []), True, True))
+            documented_columns(doc.get("`DIR/pareto.csv`", []), set(KINDS.values())))
 
     # summary.json: the documented block's keys.
     text = open(os.path.join(source, "docs", "files.md")).read()

@@ -153,7 +153,7 @@ TEST_CASE("A path near a singularity loads with a warning", "[config]") {
                             0) == 0);
 }
 
-// ---- issue 12: configs ----
+// ---- configs: the faults of a file ----
 
 TEST_CASE("One fault gives one message", "[config]") {
   CHECK(errors_of("tuning:\n  monte_carlo: {count: 3, length_error: -0.1}\n").size() == 1);
@@ -350,4 +350,4 @@ TEST_CASE("Property: every written config of many random valid configs reloads t
   }
 }
 
-// ---- end of issue 12 ----
+// ---- end of the faults of a file ----

@@ -42,12 +42,12 @@ TEST_CASE("trajectory.csv and torques.csv stream into their files as the string 
       write_temporary(trajectory, [&](TextSink& out) { write_trajectory_csv(out, r.result); }),
       trajectory);
   rename_into_place(
-      write_temporary(torques, [&](TextSink& out) { write_torques_csv(out, r.result, true); }),
+      write_temporary(torques, [&](TextSink& out) { write_torques_csv(out, r.result, kFuzzyPdColumns); }),
       torques);
   CHECK(trajectory_csv(r.result).size() > 3 * FileSink::kBufferBytes);
-  CHECK(torques_csv(r.result, true).size() > 3 * FileSink::kBufferBytes);
+  CHECK(torques_csv(r.result, kFuzzyPdColumns).size() > 3 * FileSink::kBufferBytes);
   CHECK(test::slurp(trajectory) == trajectory_csv(r.result));
-  CHECK(test::slurp(torques) == torques_csv(r.result, true));
+  CHECK(test::slurp(torques) == torques_csv(r.result, kFuzzyPdColumns));
 }
 
 TEST_CASE("A run's files written mid-table onto a full disk: the earlier files stay, no temporary",

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The simulation core off the happy path (issue 11): branch continuity of the direct
+// The simulation core off the happy path: branch continuity of the direct
 // kinematics, recoverable failures retried, output samples from the interpolant, zero-order
 // hold restarts, and failure messages that carry the state where they happened.
 #include <cstdio>

@@ -20,7 +20,7 @@ struct RunTable {
 
 /// trajectory.csv of a run as columns.
 RunTable trajectory_table(const SimulationResult& r);
-/// torques.csv of a run as columns (fuzzy: the normalised columns too, has_fuzzy_columns).
-RunTable torques_table(const SimulationResult& r, bool fuzzy);
+/// torques.csv of a run as columns (a fuzzy controller's normalised columns too: fuzzy_columns).
+RunTable torques_table(const SimulationResult& r, const FuzzyColumns& fuzzy);
 
 }  // namespace rrr

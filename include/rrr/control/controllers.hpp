@@ -22,8 +22,8 @@ struct ActuatorSignal {
 /// signals it does not read), and what the control law needs of it for the integral.
 struct FuzzyTrace {
   double e_hat = 0.0, de_hat = 0.0, z_hat = 0.0, u_hat = 0.0;
-  /// fis_pid: K_I,eff, the scheduled integral gain (dw/dt = K_I,eff e, model.md 5c).
-  double ki_eff = 0.0;
+  /// fis_pid: the scheduled gains K_P,eff, K_I,eff, K_D,eff (model.md 5c; dw/dt = K_I,eff e).
+  double kp_eff = 0.0, ki_eff = 0.0, kd_eff = 0.0;
   /// A FIS's integral input sits at the edge of its range and e pushes it further out: the
   /// integral is held ("Round-4 decisions").
   bool integral_at_edge = false;

@@ -22,13 +22,24 @@ struct ControllerRun {
 /// trajectory.csv and torques.csv (interface.md's columns), written into a sink as they are
 /// formatted.
 void write_trajectory_csv(TextSink& out, const SimulationResult& r);
-void write_torques_csv(TextSink& out, const SimulationResult& r, bool fuzzy);
-/// Whether torques.csv of the run named run_name ("name" or "name@scenario") carries the
-/// fuzzy PD's normalised columns (its controller is a fuzzy_pd or an imported FIS).
-bool has_fuzzy_columns(const Config& resolved, const std::string& run_name);
+/// The columns torques.csv adds for a fuzzy controller (docs/files.md), so that saturation
+/// of every normalised input can be seen: e_hat, de_hat, u_hat for a fuzzy_pd and a fis (a
+/// signal the FIS does not read: empty cells), z_hat for a FIS reading the integral, and a
+/// fis_pid's inputs and scheduled gains kp_eff, ki_eff, kd_eff (it has no single u_hat).
+struct FuzzyColumns {
+  bool any = false;
+  bool error = false, rate = false, integral = false;  ///< the signals the FIS reads
+  bool output = false;                                 ///< u_hat
+  bool gains = false;                                  ///< kp_eff, ki_eff, kd_eff
+};
+/// The paper's fuzzy PD's nine columns.
+inline constexpr FuzzyColumns kFuzzyPdColumns{true, true, true, false, true, false};
+void write_torques_csv(TextSink& out, const SimulationResult& r, const FuzzyColumns& fuzzy);
+/// The fuzzy columns of torques.csv of the run named run_name ("name" or "name@scenario").
+FuzzyColumns fuzzy_columns(const Config& resolved, const std::string& run_name);
 /// The same tables as strings.
 std::string trajectory_csv(const SimulationResult& r);
-std::string torques_csv(const SimulationResult& r, bool fuzzy);
+std::string torques_csv(const SimulationResult& r, const FuzzyColumns& fuzzy);
 std::string summary_csv(const std::vector<ControllerRun>& runs);
 /// summary.json: the summary's figures and the resolved config (config_yaml) as JSON
 /// (summary_json.cpp).
