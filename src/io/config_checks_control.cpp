@@ -97,8 +97,11 @@ void check_control_terms(Walker& w, const YAML::Node& root, const std::string& p
          "cannot be combined with ki: one integral per controller (c0 integrates the "
          "fuzzy output, ki the error)");
   const bool scheduled_integral = c.type == ControllerType::FisPid && !c.schedule.ki.empty();
-  if (node_at(root, path + ".anti_windup") && c.ki == 0.0 && c.c0 == 0.0 && !reads_integral(c) &&
-      !scheduled_integral)
+  // Only a type that can have an integral reads the key (on others it is an unknown key).
+  const bool integral_type = c.type == ControllerType::Pid || c.type == ControllerType::FisPid ||
+                             c.type == ControllerType::FuzzyPd || c.type == ControllerType::Fis;
+  if (integral_type && node_at(root, path + ".anti_windup") && c.ki == 0.0 && c.c0 == 0.0 &&
+      !reads_integral(c) && !scheduled_integral)
     fail("anti_windup",
          "'" + c.name + "' has no integral to hold (ki and c0 are 0" +
              std::string(c.type == ControllerType::Fis ? ", and no FIS input reads the integral)"

@@ -85,6 +85,9 @@ TEST_CASE("Terms that would do nothing or count twice are refused, naming the ke
              Catch::Contains("controllers.0.model.platform.mass"));
   // The good ones load.
   CHECK(error_of("  - {name: a, type: pid, ki: 1, anti_windup: none}\n").empty());
+  // On a type that has no integral at all the key is unknown: one message, not two.
+  CHECK_THAT(error_of("  - {name: a, type: pd, anti_windup: none}\n"),
+             Catch::StartsWith("x.yaml") && Catch::Contains("anti_windup is not a known key"));
 }
 
 TEST_CASE("rrr-sim refuses a model on a controller that uses none: one line, exit 2",
