@@ -135,6 +135,22 @@ void release_temporary(const std::string& tmp) {
   }
 }
 
+/// fsync, retried when a signal interrupts it (EINTR: a stop request arriving while a file
+/// is synced must not make a good file "cannot write"; found under ThreadSanitizer, whose
+/// signal delivery interrupts system calls that plain runs rarely see interrupted).
+bool sync_descriptor(int fd) {
+  int r;
+  do r = ::fsync(fd);
+  while (r != 0 && errno == EINTR);
+  return r == 0;
+}
+
+/// close, whose EINTR on Linux still closes the descriptor (close(2): retrying could close
+/// another thread's new descriptor), so it counts as closed.
+bool close_descriptor(int fd) {
+  return ::close(fd) == 0 || errno == EINTR;
+}
+
 }  // namespace
 
 /// Streams write's text to the temporary name of path, flushed to the disk (fsync) and closed
@@ -156,7 +172,7 @@ std::string write_temporary(const std::string& path, const TextWriter& write) {
     FileSink sink(fd);
     write(sink);
     const bool flushed = sink.flush();
-    written = flushed && ::fsync(fd) == 0;
+    written = flushed && sync_descriptor(fd);
     write_errno = flushed ? errno : sink.error();
   } catch (...) {  // the writer failed: no temporary stays behind
     ::close(fd);
@@ -164,7 +180,7 @@ std::string write_temporary(const std::string& path, const TextWriter& write) {
     release_temporary(tmp);
     throw;
   }
-  const bool closed = ::close(fd) == 0;
+  const bool closed = close_descriptor(fd);
   const int close_errno = errno;  // close's own reason, not a stale one from before it
   if (!written || !closed) {
     const std::string why = std::strerror(written ? close_errno : write_errno);
@@ -187,7 +203,7 @@ void sync_folder(const std::string& path) {
   if (dir.empty()) dir = ".";
   const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) return;  // not every file system lets a folder be opened; the rename stands
-  const bool synced = ::fsync(fd) == 0 || errno == EINVAL;
+  const bool synced = sync_descriptor(fd) || errno == EINVAL;
   const std::string why = synced ? std::string() : errno_text();
   ::close(fd);
   if (!synced) throw OutputError(dir.string() + ": cannot sync the folder (" + why + ")");

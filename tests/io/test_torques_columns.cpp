@@ -95,7 +95,7 @@ TEST_CASE("torques.csv shows a fis_pid's inputs and scheduled gains", "[results]
   }
 }
 
-TEST_CASE("torques.csv shows a FIS's integral input; a signal it does not read is empty",
+TEST_CASE("torques.csv shows a FIS's integral input, and a signal it does not read as empty cells",
           "[results][fis_inputs][integral]") {
   // my_flc as a PI-type controller u(e_hat, z_hat).
   const auto [r, t] = run_first("[{name: f, type: fis, file: " + std::string(RRR_SOURCE_DIR) +
