@@ -43,24 +43,38 @@ void ControlLaw::set_model_term(ModelTerm term, const Manipulator& model) {
   model_ = model;
 }
 
-ControlOutput ControlLaw::evaluate(double t, const Vec3& q, const Vec3& dq,
-                                   const ControlContext& ctx,
-                                   const std::array<bool, 3>* hold) const {
-  ControlOutput out;
-  // integrand: dz/dt; push: the integral term's sign of growth, for the hold test.
-  Vec3 fb, integrand = Vec3::Zero(), push = Vec3::Zero();
+void ControlLaw::evaluate(double t, const Vec3& q, const Vec3& dq, const ControlContext& ctx,
+                          const std::array<bool, 3>* hold, ControlOutput& out) const {
+  out.z = ctx.z;
+  // Each actuator's feedback from its signals (model.md 5, 5c); the controllers fill the traces.
+  Vec3 fb;
   for (int i = 0; i < 3; ++i) {
     const ActuatorSignal s{t, wrap_angle(ctx.ref.q_d(i) - q(i)), ctx.ref.dq_d(i) - dq(i), ctx.z(i)};
     out.e(i) = s.e;
     out.de(i) = s.de;
+    out.fuzzy[size_t(i)] = FuzzyTrace{};
+    fb(i) = axes_[size_t(i)]->torque(s, out.fuzzy[size_t(i)]);
+  }
+  if (integral_.integrand == IntegralTerm::Integrand::None && model_term_ == ModelTerm::None) {
+    // Feedback alone (the paper's controllers): only the torque limit, nothing to integrate.
+    for (int i = 0; i < 3; ++i) {
+      out.tau(i) = torque_limit_ > 0.0 ? std::clamp(fb(i), -torque_limit_, torque_limit_) : fb(i);
+      out.windup[size_t(i)] = false;  // no integral: a FIS cannot read one
+      out.dz(i) = 0.0;
+    }
+    return;
+  }
+  // integrand: dz/dt; push: the integral term's sign of growth, for the hold test.
+  Vec3 integrand = Vec3::Zero(), push = Vec3::Zero();
+  for (int i = 0; i < 3; ++i) {
+    const double e = out.e(i);
     const FuzzyTrace& trace = out.fuzzy[size_t(i)];
-    fb(i) = axes_[i]->torque(s, out.fuzzy[size_t(i)]);
     switch (integral_.integrand) {
       case IntegralTerm::Integrand::None:
         break;
       case IntegralTerm::Integrand::Error:
-        integrand(i) = s.e;
-        push(i) = integral_.gain * s.e;
+        integrand(i) = e;
+        push(i) = integral_.gain * e;
         fb(i) += integral_.gain * ctx.z(i);
         break;
       case IntegralTerm::Integrand::FuzzyOutput:
@@ -69,11 +83,11 @@ ControlOutput ControlLaw::evaluate(double t, const Vec3& q, const Vec3& dq,
         fb(i) += integral_.gain * ctx.z(i);
         break;
       case IntegralTerm::Integrand::FisInput:
-        integrand(i) = s.e;
-        push(i) = s.e;  // "Round-4 decisions": sign(e_i) for a FIS's integral input
+        integrand(i) = e;
+        push(i) = e;  // "Round-4 decisions": sign(e_i) for a FIS's integral input
         break;
       case IntegralTerm::Integrand::Scheduled:
-        integrand(i) = trace.ki_eff * s.e;
+        integrand(i) = trace.ki_eff * e;
         push(i) = integrand(i);
         fb(i) += ctx.z(i);  // w, the integral of K_I,eff e
         break;
@@ -81,9 +95,9 @@ ControlOutput ControlLaw::evaluate(double t, const Vec3& q, const Vec3& dq,
   }
   const Vec3 tau_u =
       model_term_ == ModelTerm::None ? fb : with_model_term(model_term_, model_, fb, dq, ctx);
-  out.z = ctx.z;
   for (int i = 0; i < 3; ++i) {
     double tau = tau_u(i);
+    out.windup[size_t(i)] = false;
     if (torque_limit_ > 0.0) {
       tau = std::clamp(tau, -torque_limit_, torque_limit_);
       // Conditional integration: the integral would push the saturated torque further out.
@@ -94,7 +108,6 @@ ControlOutput ControlLaw::evaluate(double t, const Vec3& q, const Vec3& dq,
     const bool held = anti_windup() && (hold ? (*hold)[size_t(i)] : out.windup[size_t(i)]);
     out.dz(i) = held ? 0.0 : integrand(i);
   }
-  return out;
 }
 
 ControlOutput ControlLaw::evaluate(double t, const Vec3& q, const Vec3& dq, const Vec3& q_d,

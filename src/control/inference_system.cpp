@@ -38,7 +38,9 @@ std::pair<double, double> support(const InferenceSystem::Set& s) {
 }
 
 /// Triangles sorted by peak, each foot at the neighbouring peaks (a_k = b_(k-1), c_k =
-/// b_(k+1)), no degenerate side.
+/// b_(k+1)), no degenerate side. For an input: where b_(k-1) <= x < b_k every set but k - 1
+/// and k is 0 at x (a set below has its right foot at a peak <= x, one above its left foot
+/// at a peak > x).
 bool is_partition(const std::vector<InferenceSystem::Set>& sets) {
   for (size_t k = 0; k < sets.size(); ++k) {
     const auto& p = sets[k].p;
@@ -129,6 +131,7 @@ void InferenceSystem::compile() {
       }
     }
     in.cell_begin.push_back(int(in.cell_sets.size()));
+    in.partition = is_partition(in.sets);
     inputs_.push_back(std::move(in));
   }
   bool partitions = true;
@@ -190,6 +193,7 @@ void InferenceSystem::compile() {
   bool single = partition_min_max_;
   for (size_t c = 0; single && c < n_cells; ++c) single = grid_begin_[c + 1] - grid_begin_[c] <= 1;
   for (const double w : grid_weight_) single &= w == 1.0;
+  two_partitions_ = single && n_in_ == 2 && inputs_[0].partition && inputs_[1].partition;
   if (single) {
     cell_consequent_.assign(size_t(n_out_) * n_cells, -1);
     for (int o = 0; o < n_out_; ++o)

@@ -176,6 +176,38 @@ double InferenceSystem::partition_min_max(const Active& a, int o) const {
   return fuzzy::partition_min_max_centroid(view, s);
 }
 
+// The same strengths as partition_min_max by the same max(w, min(mu_1, mu_2)), the active
+// sets found without candidate lists: in a partition they are k - 1 and k, k the peaks <= x,
+// evaluated by the same Triangle and kept by the same test (mu > 0), so the lists are
+// active_sets' own. A NaN input (no cell) goes the general way.
+double InferenceSystem::two_partitions_min_max(const double* x, int o) const {
+  int set[2][2], count[2];
+  double mu[2][2];
+  for (int w = 0; w < 2; ++w) {
+    const std::vector<Set>& sets = inputs_[size_t(w)].sets;
+    const int n = int(sets.size());
+    const double v = x[w];
+    int k = 0;
+    while (k < n && sets[size_t(k)].p[1] <= v) ++k;
+    int c = 0;
+    for (int i = std::max(0, k - 1); i <= std::min(n - 1, k); ++i) {
+      const auto& p = sets[size_t(i)].p;
+      if (const double m = Triangle{p[0], p[1], p[2]}(v); m > 0.0) set[w][c] = i, mu[w][c++] = m;
+    }
+    count[w] = c;
+  }
+  const Output& out = outputs_[size_t(o)];
+  fuzzy::SetStrengths s(int(out.sets.size()));
+  const int* consequent = cell_consequent_.data() + size_t(o) * (grid_begin_.size() - 1);
+  for (int p = 0; p < count[0]; ++p)
+    for (int q = 0; q < count[1]; ++q)
+      if (const int k = consequent[set[0][p] * grid_size_[1] + set[1][q]]; k >= 0)
+        s.raise(k, std::min(mu[0][p], mu[1][q]));
+  const fuzzy::OutputView view{out.sets.data(), int(out.sets.size()), out.lo, out.hi};
+  if (s.last < 0) return view.middle();  // no rule fires
+  return fuzzy::partition_min_max_centroid(view, s);
+}
+
 double InferenceSystem::defuzzify(const double* x, const Firing& f, int o) const {
   const Output& out = outputs_[size_t(o)];
   const fuzzy::OutputView view{out.sets.data(), int(out.sets.size()), out.lo, out.hi};
@@ -226,6 +258,8 @@ double InferenceSystem::evaluate_one(const double* x_in, int output) const {
   std::array<double, kMaxInputs> x;
   for (int w = 0; w < n_in_; ++w)
     x[size_t(w)] = std::clamp(x_in[w], inputs_[size_t(w)].lo, inputs_[size_t(w)].hi);
+  if (two_partitions_ && !std::isnan(x[0]) && !std::isnan(x[1]))
+    return two_partitions_min_max(x.data(), output);
   Active a;
   active_sets(x.data(), a);
   if (partition_min_max_) return partition_min_max(a, output);
@@ -238,6 +272,10 @@ void InferenceSystem::evaluate(const double* x_in, double* y) const {
   std::array<double, kMaxInputs> x;
   for (int w = 0; w < n_in_; ++w)
     x[size_t(w)] = std::clamp(x_in[w], inputs_[size_t(w)].lo, inputs_[size_t(w)].hi);
+  if (two_partitions_ && !std::isnan(x[0]) && !std::isnan(x[1])) {
+    for (int o = 0; o < n_out_; ++o) y[o] = two_partitions_min_max(x.data(), o);
+    return;
+  }
   Active a;
   active_sets(x.data(), a);
   if (partition_min_max_) {

@@ -90,7 +90,10 @@ DynamicsTerms dynamics_terms(const Manipulator& m, const Configuration& c, const
   const RowVec3 Jphi = N.platform_angular();
   d.M += m3 * JP.transpose() * JP + I3 * Jphi.transpose() * Jphi;
   d.Cdq += m3 * JP.transpose() * ddP_bias + I3 * Jphi.transpose() * ddp_bias.z();
-  d.G = gravity_of(m, c, N);
+  // Without gravity (the paper's horizontal plane) every product in G is a signed zero that
+  // the subtractions from +0 leave +0: G = 0 exactly, without the sums.
+  const bool no_gravity = m.gravity(0) == 0.0 && m.gravity(1) == 0.0;
+  d.G = no_gravity ? Vec3::Zero() : gravity_of(m, c, N);
   return d;
 }
 

@@ -159,7 +159,7 @@ bool RightHandSide::control(double t, const Vec3& q, const Vec3& dq, const Pose&
       ctx.at_q = &model_at_q_;
     }
   }
-  out = law_.evaluate(t, q, dq, ctx, continuous_integral_ ? &hold_ : nullptr);
+  law_.evaluate(t, q, dq, ctx, continuous_integral_ ? &hold_ : nullptr, out);
   return true;
 }
 

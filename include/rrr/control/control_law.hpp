@@ -70,7 +70,14 @@ class ControlLaw {
   /// hold: the anti-windup hold of each integral (continuous control: decided at the start
   /// of the step); null decides it from this evaluation (sampled control). Allocates nothing.
   ControlOutput evaluate(double t, const Vec3& q, const Vec3& dq, const ControlContext& ctx,
-                         const std::array<bool, 3>* hold = nullptr) const;
+                         const std::array<bool, 3>* hold = nullptr) const {
+    ControlOutput out;
+    evaluate(t, q, dq, ctx, hold, out);
+    return out;
+  }
+  /// The same into out (every field written): the right-hand side's, without a copy.
+  void evaluate(double t, const Vec3& q, const Vec3& dq, const ControlContext& ctx,
+                const std::array<bool, 3>* hold, ControlOutput& out) const;
   /// The feedback alone from the desired joints (no integral state, no model terms): the
   /// surface of a controller, for tests and exports.
   ControlOutput evaluate(double t, const Vec3& q, const Vec3& dq, const Vec3& q_d,

@@ -215,6 +215,9 @@ class InferenceSystem {
   struct Input {
     double lo = -1.0, hi = 1.0;
     std::vector<Set> sets;
+    /// Triangles sorted by peak, each foot at the neighbouring peaks: at x only the two sets
+    /// around it (k - 1 and k, k the peaks <= x) can be non-zero.
+    bool partition = false;
     std::vector<double> cuts;
     std::vector<int> cell_begin;  ///< candidates of cell j: cell_sets[cell_begin[j], [j + 1])
     std::vector<int> cell_sets;
@@ -251,6 +254,7 @@ class InferenceSystem {
   template <typename Visit>
   void for_each_active_cell(const Active& a, Visit visit) const;
   double partition_min_max(const Active& a, int o) const;
+  double two_partitions_min_max(const double* x, int o) const;
   double defuzzify(const double* x, const Firing& f, int o) const;
 
   Description d_;
@@ -273,6 +277,9 @@ class InferenceSystem {
   /// Mamdani min-max with the exact centroid, every rule in the grid and every output a
   /// partition: the output sets' strengths straight from the grid, the closed-form centroid.
   bool partition_min_max_ = false;
+  /// That, with two inputs each a partition and at most one rule of weight 1 per cell (the
+  /// paper's fuzzy PD): at most two sets per input, four cells, no candidate lists.
+  bool two_partitions_ = false;
 };
 
 }  // namespace rrr
