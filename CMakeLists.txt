@@ -164,6 +164,7 @@ endif()
 
 add_library(rrr_io
             src/io/c_export.cpp
+            src/io/c_export_header.cpp
             src/io/config_check_names.cpp
             src/io/config_check_work.cpp
             src/io/config_checks.cpp

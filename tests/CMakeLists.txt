@@ -41,6 +41,7 @@ add_executable(rrr-tests
                control/test_sensing.cpp
                io/test_c_export.cpp
                io/test_c_export_fis.cpp
+               io/test_c_export_schedule.cpp
                io/test_c_export_shapes.cpp
                io/test_config.cpp
                io/test_config_docs.cpp

@@ -102,22 +102,15 @@ void setup_fis(CLI::App& app, Action& action) {
       parse_enum(ex->format, format);  // CLI11 let only the table's words in
       const InferenceSystem f = make_inference_system(k);
       if (format == ExportFormat::C) {
-        // The C file's tau entry is tau = S_u u(S_e e, S_ce de): a direct-action controller
-        // reading [error, rate]; other laws export their FIS as .fis or .fll.
-        const FisInputs in = fis_inputs(k);
-        const bool direct =
-            in.count != 2 || (in.signal[0] == FisSignal::Error && in.signal[1] == FisSignal::Rate);
-        if (k.type == ControllerType::FisPid || !direct)
-          throw UsageError("--format c: " + k.name + "'s law is not tau = S_u u(S_e e, S_ce de) " +
-                           (k.type == ControllerType::FisPid
-                                ? "(a fis_pid's FIS schedules a PID's gains)"
-                                : "(its inputs read other signals)") +
-                           ": export its FIS with --format fis or fll");
         FuzzyScaling scaling = k.scaling;
         if (k.scaling_auto)  // level 1 on the nominal case (the tuning section is not read)
           scaling =
               level1(assemble(c, AssemblyScope::NominalOnly), k, "level 1 of " + k.name).scaling;
-        write_c_controller(ex->output, f, scaling, k.torque_limit);
+        // A fis_pid's FIS is its gain schedule: its outputs, no torque entry.
+        const bool sched = k.type == ControllerType::FisPid;
+        const GainSchedule g = sched ? gain_schedule(k) : GainSchedule{};
+        write_c_controller(ex->output, f,
+                           {scaling, k.torque_limit, fis_inputs(k), sched ? &g : nullptr});
         return 0;
       }
       // A .fll's Centroid takes its cells: the sampled centroid's, else the file's own or 100.

@@ -10,12 +10,17 @@
 
 #include "c_export_centroid_code.hpp"
 #include "c_export_code.hpp"
+#include "c_export_header.hpp"
 #include "rrr/io/csv.hpp"
 #include "rrr/io/results.hpp"
 
 namespace rrr {
 
 namespace {
+
+using c_code::literal;
+using c_code::replace_all;
+using c_code::upper;
 
 /// C99's keywords (ISO/IEC 9899:1999 6.4.1): not usable as a name.
 constexpr std::array<const char*, 37> kC99Keywords = {
@@ -24,19 +29,6 @@ constexpr std::array<const char*, 37> kC99Keywords = {
     "inline",   "int",    "long",   "register", "restrict",  "return",   "short",    "signed",
     "sizeof",   "static", "struct", "switch",   "typedef",   "union",    "unsigned", "void",
     "volatile", "while",  "_Bool",  "_Complex", "_Imaginary"};
-
-/// A double literal that reads back as exactly v (format_number round-trips; a ".0" keeps it a
-/// floating literal for the reader).
-std::string literal(double v) {
-  std::string s = format_number(v);
-  if (s.find_first_of(".e") == std::string::npos && s.find("inf") == std::string::npos) s += ".0";
-  return s;
-}
-
-void replace_all(std::string& s, const std::string& from, const std::string& to) {
-  for (size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size()))
-    s.replace(p, from.size(), to);
-}
 
 bool uses(const std::string& code, const std::string& name) {
   return code.find(name) != std::string::npos;
@@ -48,11 +40,6 @@ std::string braces(const std::vector<T>& v, F item) {
   std::string s = "{";
   for (size_t k = 0; k < v.size(); ++k) s += (k ? ", " : "") + item(v[k]);
   return s + "}";
-}
-
-std::string upper(std::string s) {
-  for (char& c : s) c = char(std::toupper(static_cast<unsigned char>(c)));
-  return s;
 }
 
 /// The static tables of the variables `vars` (input or output): ranges, set counts, types and
@@ -210,7 +197,16 @@ bool is_c_identifier(const std::string& s) {
 
 CController c_controller(const InferenceSystem& fis, const FuzzyScaling& scaling,
                          double torque_limit, const std::string& name) {
+  return c_controller(fis, {scaling, torque_limit, FisInputs::defaults(fis.input_count())}, name);
+}
+
+CController c_controller(const InferenceSystem& fis, const CExportLaw& law,
+                         const std::string& name) {
   if (!is_c_identifier(name)) throw std::invalid_argument("'" + name + "' is not a C identifier");
+  if (law.inputs.count != fis.input_count())
+    throw std::invalid_argument("the law's inputs are not the FIS's");
+  const FuzzyScaling& scaling = law.scaling;
+  const double torque_limit = law.torque_limit;
   const InferenceSystem::Description& d = fis.description();
   const Defuzzifier z = fis.defuzzifier();
   const bool sugeno = d.kind == SystemKind::Sugeno, exact = z.rule == CentroidRule::Exact;
@@ -251,19 +247,22 @@ CController c_controller(const InferenceSystem& fis, const FuzzyScaling& scaling
     replace_all(m, "@DEFUZZIFY@", exact ? "centroid" : "defuzzify");
     code += fired_sets + (exact ? exact_code(fis, tables) : sampled_code(d, z)) + m;
   }
-  const bool tau = ni == 2;
-  std::string params, clamped, declarations;
+  // NAME_tau: a direct-action controller reading (e, de); its inputs then are e_hat, de_hat.
+  const bool hats = ni == 2 && law.inputs.signal[0] == FisSignal::Error &&
+                    law.inputs.signal[1] == FisSignal::Rate;
+  const bool tau = hats && !law.schedule;
+  std::string params, clamped;
   for (int w = 0; w < ni; ++w) {
     const std::string x = "x" + std::to_string(w + 1), k = std::to_string(w);
     params += (w ? ", double " : "double ") + x;
     clamped += (w ? ", clamp(" : "clamp(") + x + ", input_lo[" + k + "], input_hi[" + k + "])";
   }
-  if (ni == 2) params = "double e_hat, double de_hat";
-  if (ni == 2)
+  if (hats) params = "double e_hat, double de_hat";
+  if (hats)
     clamped = "clamp(e_hat, input_lo[0], input_hi[0]), clamp(de_hat, input_lo[1], input_hi[1])";
-  if (nu == 1) code += kEntryOne, declarations += kDeclareOne;
-  if (nu > 1) code += kEntryAll, declarations += kDeclareAll;
-  if (tau) code += kEntryTau, declarations += kDeclareTau;
+  if (nu == 1) code += kEntryOne;
+  if (nu > 1) code += kEntryAll;
+  if (tau) code += kEntryTau;
 
   const bool limited = torque_limit > 0.0;
   std::string src = "/* " + name +
@@ -335,35 +334,7 @@ CController c_controller(const InferenceSystem& fis, const FuzzyScaling& scaling
   replace_all(src, "@CLAMPED@", clamped);
   replace_all(src, "@PARAMS@", params);
 
-  std::string h = kHeader;
-  replace_all(h, "@DECLARATIONS@", declarations);
-  replace_all(h, "@PARAMS@", params);
-  replace_all(h, "@GUARD@", upper(name + "_H"));
-  replace_all(h, "@VERSION@", RRR_VERSION);
-  replace_all(h, "@SYSTEM@", d.name);
-  replace_all(h, "@NEEDS@", libm ? "<math.h> (link with -lm)" : "the C compiler");
-  replace_all(h, "@SAME_LIBM@", libm ? " with the same C library" : "");
-  const std::string kind =
-      sugeno ? std::string("Sugeno, ") + enum_name(d.defuzz)
-             : std::string("Mamdani, AND ") + (prod_and ? "prod" : "min") + ", implication " +
-                   (d.imp_method == ImpMethod::Min ? "min" : "prod") + ", aggregation " +
-                   (d.agg_method == AggMethod::Max   ? "max"
-                    : d.agg_method == AggMethod::Sum ? "sum"
-                                                     : "probor");
-  replace_all(h, "@KIND@", kind);
-  replace_all(h, "@CENTROID@",
-              sugeno  ? std::string("no")
-              : exact ? std::string("exact")
-                      : std::string(enum_name(z.rule)) + " (" + std::to_string(z.samples) +
-                            " samples) " + enum_name(d.defuzz));
-  replace_all(h, "@SE@", literal(scaling.se));
-  replace_all(h, "@SCE@", literal(scaling.sce));
-  replace_all(h, "@SU@", literal(scaling.su));
-  replace_all(h, "@LIMIT_TEXT@", limited ? literal(torque_limit) + " N m" : std::string("none"));
-  replace_all(h, "@NU@", std::to_string(nu));
-  replace_all(h, "@NI@", std::to_string(ni));
-  replace_all(h, "@NAME@", name);
-  return {h, src};
+  return {c_code::header_text(fis, law, name, params, tau, libm), src};
 }
 
 std::string checked_c_export_header(const std::string& c_path) {
@@ -386,10 +357,10 @@ std::string checked_c_export_header(const std::string& c_path) {
 }
 
 void write_c_controller(const std::string& c_path, const InferenceSystem& fis,
-                        const FuzzyScaling& scaling, double torque_limit) {
+                        const CExportLaw& law) {
   const std::string h_path = checked_c_export_header(c_path);
   const std::string name = std::filesystem::path(c_path).stem().string();
-  const CController c = c_controller(fis, scaling, torque_limit, name);
+  const CController c = c_controller(fis, law, name);
   write_output_file(h_path, c.header);
   write_output_file(c_path, c.source);
 }

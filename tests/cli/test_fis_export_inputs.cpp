@@ -1,26 +1,23 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `fis export` of the fuzzy systems of model.md 5c: a three-input FIS and a gain schedule's
 // FIS write every input and output in .fis and .fll and read back to the same surface (a
-// .fll reads back its first output alone, as its reader documents); the
-// C export, whose tau entry is a direct-action controller's, refuses a schedule.
+// .fll reads back its first output alone, as its reader documents). The C export of a
+// schedule is test_c_export_schedule.cpp's.
 #include <algorithm>
-#include <filesystem>
 #include <catch2/catch.hpp>
 #include <fstream>
 #include <iterator>
 
 #include "rrr/io/fis_import.hpp"
+#include "support/closed_loop.hpp"
 #include "support/process.hpp"
 
 using namespace rrr;
 using rrr::test::Outcome;
 using rrr::test::rrr_sim;
+using test::data;
 
 namespace {
-
-std::string data(const std::string& file) {
-  return std::string(RRR_SOURCE_DIR) + "/tests/data/fis/" + file;
-}
 
 /// A config of one controller (YAML flow mapping) and its path.
 std::string config(const std::string& name, const std::string& controller) {
@@ -96,10 +93,4 @@ TEST_CASE("fis export writes a three-input FIS and a schedule's FIS whole", "[cl
       if (!sugeno && !InferenceSystem::exact_centroid_refusal(original).empty()) continue;
       require_same_surface(InferenceSystem(original, z), InferenceSystem(back, z));
     }
-  const std::string cdir = test::scratch_path("fis-export-inputs", "c");
-  std::filesystem::create_directories(cdir);
-  const Outcome c = rrr_sim("fis export " + config("sched_c", cases[1].controller) +
-                            " --format c -o " + cdir + "/sched.c");
-  CHECK(c.status == 2);
-  CHECK_THAT(c.err, Catch::Contains("fis_pid") && Catch::Contains("--format fis or fll"));
 }

@@ -3,8 +3,6 @@
 // built in code: one and three inputs, three outputs) and of the exact centroid's every path
 // (a partition, product-sum's closed form, the piece-by-piece integral): compiled with strict
 // flags, the C returns the engine's doubles bit for bit.
-#include <dlfcn.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -12,7 +10,7 @@
 
 #include "rrr/io/c_export.hpp"
 #include "support.hpp"
-#include "support/process.hpp"
+#include "support/compiled_c.hpp"
 
 namespace fs = std::filesystem;
 using namespace rrr;
@@ -32,32 +30,20 @@ FuzzyVariable partition(const std::string& name, int n, double range) {
 }
 
 /// The system compiled as C (cc, strict, -O2 with FMA allowed where the CPU has it), loaded.
-class Compiled {
+class Compiled : public CompiledC {
  public:
-  Compiled(const InferenceSystem& f, const std::string& name) {
-    // build-essential's cc is one of the suite's requirements: without it the test fails.
-    if (!have("cc")) FAIL("no cc: the C export is not checked (scripts/setup.sh installs it)");
+  Compiled(const InferenceSystem& f, const std::string& name) : CompiledC(write(f, name), name) {}
+
+ private:
+  static std::string write(const InferenceSystem& f, const std::string& name) {
     const std::string dir = scratch_path("cshape", name);
     fs::remove_all(dir);
     fs::create_directories(dir);
     const CController c = c_controller(f, {}, 0.0, name);
     std::ofstream(dir + "/" + name + ".h") << c.header;
     std::ofstream(dir + "/" + name + ".c") << c.source;
-    const std::string so = dir + "/" + name + ".so";
-    const Outcome o = sh("cc -std=c99 -Wall -Wextra -pedantic -Werror -O2 -fPIC -shared -o " + so +
-                         " " + dir + "/" + name + ".c -lm");
-    INFO(o.err);
-    REQUIRE(o.status == 0);
-    handle_ = ::dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL);
-    REQUIRE(handle_);
+    return dir;
   }
-  ~Compiled() { ::dlclose(handle_); }
-  Compiled(const Compiled&) = delete;
-  Compiled& operator=(const Compiled&) = delete;
-  void* symbol(const std::string& s) const { return ::dlsym(handle_, s.c_str()); }
-
- private:
-  void* handle_ = nullptr;
 };
 
 std::vector<std::array<double, 3>> points(int n) {

@@ -11,6 +11,7 @@
 
 #include "rrr/control/controllers.hpp"
 #include "rrr/control/inference_system.hpp"
+#include "rrr/control/scheduled_pid.hpp"
 
 namespace rrr {
 
@@ -23,10 +24,25 @@ struct CController {
 /// True if s can name a C function prefix: [A-Za-z_][A-Za-z0-9_]*, not a C99 keyword.
 bool is_c_identifier(const std::string& s);
 
+/// The law around the exported FIS, for the files' text and their torque entry: the scaling
+/// of each input by the signal it reads, the torque limit (<= 0: none), and for a fis_pid
+/// its gain schedule (then the FIS's outputs are gain changes, and no torque is written).
+struct CExportLaw {
+  FuzzyScaling scaling;
+  double torque_limit = 0.0;
+  FisInputs inputs;                        ///< count: the FIS's input count
+  const GainSchedule* schedule = nullptr;  ///< a fis_pid's (its FIS's outputs by index)
+};
+
 /// NAME.h and NAME.c for an inference system of 1 to 3 inputs and one or more outputs:
-/// NAME_u_hat(x1, ...) (one output) or NAME_outputs(x, u) (several), and for two inputs the
-/// controller NAME_tau(e, de) = limit(S_u u_1(clamp(S_e e), clamp(S_ce de))). torque_limit <= 0
-/// means none. Throws std::invalid_argument if name is not a C identifier.
+/// NAME_u_hat(x1, ...) (one output) or NAME_outputs(x, u) (several, each named by an index
+/// NAME_OUT_<output> where the output's name is a C identifier), and for a direct-action law
+/// reading [error, rate] the controller NAME_tau(e, de) = limit(S_u u_1(clamp(S_e e),
+/// clamp(S_ce de))). Throws std::invalid_argument if name is not a C identifier or law's
+/// inputs do not match the FIS.
+CController c_controller(const InferenceSystem& fis, const CExportLaw& law,
+                         const std::string& name);
+/// The direct-action controller of a FIS whose inputs read [error, rate, integral] in order.
 CController c_controller(const InferenceSystem& fis, const FuzzyScaling& scaling,
                          double torque_limit, const std::string& name);
 
@@ -40,6 +56,6 @@ std::string checked_c_export_header(const std::string& c_path);
 /// link's target is replaced and the link kept; the header first), after
 /// checked_c_export_header's checks.
 void write_c_controller(const std::string& c_path, const InferenceSystem& fis,
-                        const FuzzyScaling& scaling, double torque_limit);
+                        const CExportLaw& law);
 
 }  // namespace rrr
