@@ -32,6 +32,7 @@ add_executable(rrr-tests
                cli/test_search_needs.cpp
                cli/test_tune_names.cpp
                cli/test_work_bounds.cpp
+               control/test_anti_windup.cpp
                control/test_control.cpp
                control/test_exact_centroid.cpp
                control/test_fis.cpp

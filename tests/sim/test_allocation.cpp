@@ -104,9 +104,22 @@ TEST_CASE("The right-hand side and the controllers allocate nothing", "[allocati
         std::make_shared<const InferenceSystem::Description>(read_fis_file(data + file, output));
     controllers.push_back(k);
   }
-  // The integral and model-based laws (model.md 5c), each model-based one with a wrong model.
+  // The integral and model-based laws (model.md 5c), each model-based one with a wrong model;
+  // the PIDs' integral is continuous (three more ODE states), with and without the hold; a
+  // three-input FIS reading the integral (Mamdani, with NOT, OR and weighted rules) and a
+  // gain schedule (its FIS's three outputs on the PID's gains).
   const Config terms =
       load_default_config({"controllers=[{name: pid, type: pid, ki: 5, torque_limit: 1},"
+                           " {name: pid_free, type: pid, ki: 5},"
+                           " {name: fis3, type: fis, file: " +
+                           data +
+                           "three_inputs.fis,"
+                           " torque_limit: 1, scaling: {se: 10, sce: 1, si: 20, su: 2}},"
+                           " {name: sched, type: fis_pid, file: " +
+                           data +
+                           "gains_const.fis,"
+                           " schedule: {kp: dKp, ki: dKi, kd: dKd}, kp: 10, ki: 2, kd: 1,"
+                           " torque_limit: 1},"
                            " {name: ct, type: computed_torque, model: {platform: {mass: 0.6}}},"
                            " {name: pdg, type: pd_gravity, model: {gravity: [0, -9.81]}},"
                            " {name: ff, type: fuzzy_pd, c0: 3, feedforward: inverse_dynamics,"
@@ -114,6 +127,10 @@ TEST_CASE("The right-hand side and the controllers allocate nothing", "[allocati
   controllers.insert(controllers.end(), terms.controllers.begin(), terms.controllers.end());
   for (const ControllerConfig& k : controllers) {
     const ControlLaw law = make_control_law(k, c.manipulator);
+    INFO(k.name);
+    // The integral laws run with z as ODE states (y[6..8] read and written).
+    for (const char* name : {"pid", "pid_free", "fis3", "sched"})
+      if (k.name == name) REQUIRE(law.has_integral());
     const InitialState x0 = rest_at_start(c.manipulator, *trajectory);
     RightHandSide f(c.manipulator, c.manipulator, *trajectory, law, x0.q, x0.p);
     double y[9] = {x0.q(0), x0.q(1), x0.q(2), 0.01, -0.02, 0.015, 1e-3, -1e-3, 2e-3}, ydot[9];
@@ -123,7 +140,6 @@ TEST_CASE("The right-hand side and the controllers allocate nothing", "[allocati
         y[0] += 1e-6;
       }
     });
-    INFO(k.name);
     CHECK(n == 0);
   }
 }
