@@ -25,19 +25,8 @@
 namespace fs = std::filesystem;
 using namespace rrr;
 
-namespace {
-
+using namespace rrr::test::tune_case;
 using test::slurp;
-
-Config short_case(int threads) {
-  return test::short_tune_case(threads);
-}
-
-std::string dir(const std::string& name) {
-  return test::tune_dir(name);
-}
-
-}  // namespace
 
 TEST_CASE("Tuning is bit-identical for 1 and 2 threads", "[tuning]") {
   TuneOptions one, two;

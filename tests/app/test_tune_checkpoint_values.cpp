@@ -127,26 +127,23 @@ TEST_CASE("Every value a checkpoint holds is checked on --resume: exit 2 naming 
       cases.push_back({"multiplier negative",
                        with_word(state, lines_after(state, 0, 2), 1, "-0x1p-4"),
                        "multiplier lambda_1 is -0.0625, below 0", rho_line + 1});
-      cases.push_back({"eta nan", with_word(state, lines_after(state, 0, 1), 1, "nan"),
-                       "the feasibility eta is nan", rho_line});
-      cases.push_back({"subproblem -1", with_word(state, lines_after(state, 0, 1), 2, "-1"),
-                       "the subproblem count is -1, below 0", rho_line});
+      // The record's second line: rho, eta, the subproblem count, the feasibility flag.
+      auto on_rho_line = [&](const char* name, int word, const char* value, const char* says) {
+        cases.push_back(
+            {name, with_word(state, lines_after(state, 0, 1), word, value), says, rho_line});
+      };
+      on_rho_line("eta nan", 1, "nan", "the feasibility eta is nan");
+      on_rho_line("subproblem -1", 2, "-1", "the subproblem count is -1, below 0");
       // Beyond an int: named at its line too, not a "truncated auglag state".
-      cases.push_back({"subproblem 99999999999",
-                       with_word(state, lines_after(state, 0, 1), 2, "99999999999"),
-                       "the subproblem count is 99999999999, above 2147483647", rho_line});
-      cases.push_back({"subproblem -99999999999",
-                       with_word(state, lines_after(state, 0, 1), 2, "-99999999999"),
-                       "the subproblem count is -99999999999, below 0", rho_line});
-      cases.push_back({"subproblem x", with_word(state, lines_after(state, 0, 1), 2, "x"),
-                       "the subproblem count is 'x', not an integer", rho_line});
-      cases.push_back({"outer feasibility flag 2",
-                       with_word(state, lines_after(state, 0, 1), 3, "2"),
-                       "the last subproblem's feasibility flag is '2', not 0 or 1", rho_line});
-      cases.push_back({"outer feasibility flag beyond an int",
-                       with_word(state, lines_after(state, 0, 1), 3, "99999999999"),
-                       "the last subproblem's feasibility flag is '99999999999', not 0 or 1",
-                       rho_line});
+      on_rho_line("subproblem 99999999999", 2, "99999999999",
+                  "the subproblem count is 99999999999, above 2147483647");
+      on_rho_line("subproblem -99999999999", 2, "-99999999999",
+                  "the subproblem count is -99999999999, below 0");
+      on_rho_line("subproblem x", 2, "x", "the subproblem count is 'x', not an integer");
+      on_rho_line("outer feasibility flag 2", 3, "2",
+                  "the last subproblem's feasibility flag is '2', not 0 or 1");
+      on_rho_line("outer feasibility flag beyond an int", 3, "99999999999",
+                  "the last subproblem's feasibility flag is '99999999999', not 0 or 1");
       // auglag-state's best feasible individual (has_best 1 here): genes, then objective and
       // violation on the next line, then its constraint values.
       REQUIRE(state.compare(lines_after(state, 0, 5), 2, "1\n") == 0);

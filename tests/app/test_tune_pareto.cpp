@@ -28,19 +28,8 @@
 namespace fs = std::filesystem;
 using namespace rrr;
 
-namespace {
-
+using namespace rrr::test::tune_case;
 using test::slurp;
-
-Config short_case(int threads) {
-  return test::short_tune_case(threads);
-}
-
-std::string dir(const std::string& name) {
-  return test::tune_dir(name);
-}
-
-}  // namespace
 
 TEST_CASE(
     "tune --pareto: each row reproduced by its tuned.yaml, dominated rows marked, "
@@ -91,14 +80,10 @@ TEST_CASE(
     "tune --pareto: the points share one cache, each warm-started from its looser "
     "neighbour's result",
     "[tuning][pareto]") {
-  const Config c = load_default_config({"trajectory.duration=0.6", "tuning.population=8",
-                                        "tuning.generations=3", "simulation.output_dt=2e-3"});
-  TuneOptions p;
-  p.dir = dir("pareto-shared");
-  const TuneOutcome front = tune_pareto(c, p, 2);
+  const Config c = small_case(0.6, 8, 3);
+  const auto [p, front] = pareto_front(c, "pareto-shared", 2);
   CHECK(front.wall_s > 0.0);  // the front's time, printed by tune (was 0)
-  const CsvTable t = read_csv(p.dir + "/pareto.csv");
-  REQUIRE(t.rows.size() == 2);
+  const CsvTable t = front_table(p.dir, 2);
   const size_t bound = size_t(t.column("torque_bound"));
   // The same two points as tunes of their own, the loosest first, the other started from its
   // result (this case's loosest optimum reaches the uniform fuzzy PD's peak torque, so the
@@ -137,8 +122,7 @@ TEST_CASE(
     "[tuning][pareto]") {
   // A full second of the circle: the loosest optimum's peak torque lies below the uniform
   // fuzzy PD's.
-  Config c = load_default_config({"trajectory.duration=1.0", "tuning.population=10",
-                                  "tuning.generations=3", "simulation.output_dt=2e-3"});
+  Config c = small_case(1.0, 10, 3);
   TuneOptions p, two;
   p.dir = dir("pareto-binding");
   two.dir = dir("pareto-binding-2");
@@ -147,8 +131,7 @@ TEST_CASE(
   c2.tuning.threads = 2;
   tune_pareto(c2, two, 3);
   CHECK(slurp(two.dir + "/pareto.csv") == slurp(p.dir + "/pareto.csv"));
-  const CsvTable t = read_csv(p.dir + "/pareto.csv");
-  REQUIRE(t.rows.size() == 3);
+  const CsvTable t = front_table(p.dir, 3);
   const size_t bound = size_t(t.column("torque_bound")), tau = size_t(t.column("max_abs_tau"));
   // The PD's and the uniform fuzzy PD's peak torques, recomputed.
   const Assembly a = assemble(c);
@@ -193,8 +176,7 @@ TEST_CASE(
 
 TEST_CASE("tune --pareto with bounds below model.md's range: resumed equals uninterrupted",
           "[tuning][pareto]") {
-  const Config c = load_default_config({"trajectory.duration=1.0", "tuning.population=10",
-                                        "tuning.generations=3", "simulation.output_dt=2e-3"});
+  const Config c = small_case(1.0, 10, 3);
   TuneOptions whole, part;
   whole.dir = dir("binding-whole");
   part.dir = dir("binding-part");
@@ -219,8 +201,7 @@ TEST_CASE("tune --pareto with bounds below model.md's range: resumed equals unin
 
 TEST_CASE("tune --pareto --resume: a malformed kept least-torque candidate is an error naming it",
           "[tuning][pareto]") {
-  const Config c = load_default_config({"trajectory.duration=0.4", "tuning.population=6",
-                                        "tuning.generations=1", "simulation.output_dt=2e-3"});
+  const Config c = small_case(0.4, 6, 1);
   TuneOptions p;
   p.dir = dir("pareto-bad-least");
   tune_pareto(c, p, 2);
@@ -277,14 +258,10 @@ TEST_CASE(
     "[tuning][pareto]") {
   // A second of the circle: the loosest point's own search ends worse than a tighter point's
   // result, which meets the loosest bound too.
-  const Config c = load_default_config({"trajectory.duration=1.0", "tuning.population=10",
-                                        "tuning.generations=3", "simulation.output_dt=2e-3"});
-  TuneOptions p;
-  p.dir = dir("pareto-best-under-bound");
-  const TuneOutcome front = tune_pareto(c, p, 4);
+  const Config c = small_case(1.0, 10, 3);
+  const auto [p, front] = pareto_front(c, "pareto-best-under-bound", 4);
   CHECK_FALSE(front.infeasible);
-  const CsvTable t = read_csv(p.dir + "/pareto.csv");
-  REQUIRE(t.rows.size() == 4);
+  const CsvTable t = front_table(p.dir, 4);
   const size_t obj = size_t(t.column("objective")), tau = size_t(t.column("max_abs_tau")),
                bound = size_t(t.column("torque_bound"));
   for (size_t i = 0; i < t.rows.size(); ++i) {

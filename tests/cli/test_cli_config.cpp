@@ -2,27 +2,12 @@
 // The rrr-sim executable's config on the command line: what each command reads of it (the
 // parts it does not use ignored, their types still checked), --set on every command, the
 // config and --choices printouts.
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/socket.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <chrono>
-#include <filesystem>
 #include <fstream>
 
-#include "config_faults.hpp"
-#include "rrr/app/assembly.hpp"
-#include "rrr/app/run_controller.hpp"
 #include "rrr/io/config.hpp"
 #include "rrr/io/config_keys.hpp"
-#include "rrr/io/csv.hpp"
 #include "support.hpp"
 #include "support/process.hpp"
-
-namespace fs = std::filesystem;
 
 namespace {
 

@@ -1,23 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The rrr-sim process as other programs see it: its JSON and YAML read back by Python's
 // parsers, tune --progress into a pipe, the shared libraries it loads.
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/socket.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 
-#include "config_faults.hpp"
-#include "rrr/app/assembly.hpp"
-#include "rrr/app/run_controller.hpp"
-#include "rrr/io/config.hpp"
-#include "rrr/io/config_keys.hpp"
-#include "rrr/io/csv.hpp"
 #include "support.hpp"
 #include "support/process.hpp"
 

@@ -7,17 +7,15 @@
 
 #include "rrr/app/assembly.hpp"
 #include "support.hpp"
+#include "support/closed_loop.hpp"
 #include "support/config_errors.hpp"
 #include "support/process.hpp"
 
 using namespace rrr;
 using rrr::test::errors_of;
+using test::data;
 
 namespace {
-
-std::string data(const std::string& file) {
-  return std::string(RRR_SOURCE_DIR) + "/tests/data/fis/" + file;
-}
 
 /// The one error of a config whose controllers are `controllers` (YAML, FILE(x) replaced by
 /// the test data's path of x), or "" if it loads.

@@ -9,8 +9,11 @@
 #include "rrr/model/forward_kinematics.hpp"
 #include "rrr/tuning/scenario.hpp"
 #include "support.hpp"
+#include "support/closed_loop.hpp"
 
 using namespace rrr;
+using test::config_with;
+using test::run;
 
 namespace {
 
@@ -19,17 +22,6 @@ constexpr const char* kGravity = "manipulator.gravity=[0, -9.81]";
 constexpr const char* kRest =
     "trajectory={type: line, duration: 10, from: [0.5, 0.28867513459481287, 0], "
     "to: [0.5, 0.28867513459481287, 0]}";
-
-Config config_with(const std::string& controllers, std::vector<std::string> more = {}) {
-  more.push_back("controllers=" + controllers);
-  return load_default_config(more);
-}
-
-SimulationResult run(const Config& c, size_t k) {
-  const auto trajectory = make_trajectory(c.trajectory);
-  return simulate(c.manipulator, *trajectory, make_control_law(c.controllers[k], c.manipulator),
-                  c.simulation);
-}
 
 /// Controllers 0 and 1 of c, each run to its end (the test stops where one does not).
 std::pair<SimulationResult, SimulationResult> run_both(const Config& c) {

@@ -8,28 +8,17 @@
 #include "rrr/app/assembly.hpp"
 #include "rrr/app/level1.hpp"
 #include "support.hpp"
+#include "support/closed_loop.hpp"
 
 using namespace rrr;
+using test::config_with;
+using test::data;
+using test::run;
 
 namespace {
 
-std::string data(const std::string& file) {
-  return std::string(RRR_SOURCE_DIR) + "/tests/data/fis/" + file;
-}
-
-Config config_with(const std::string& controllers, std::vector<std::string> more = {}) {
-  more.push_back("controllers=" + controllers);
-  return load_default_config(more);
-}
-
 /// A fixed-step integrator: two runs whose torques agree to rounding take the same steps.
 const char* kFixedSteps[] = {"simulation.integrator=rk4", "simulation.step=1e-3"};
-
-SimulationResult run(const Config& c, size_t k) {
-  const auto trajectory = make_trajectory(c.trajectory);
-  return simulate(c.manipulator, *trajectory, make_control_law(c.controllers[k], c.manipulator),
-                  c.simulation);
-}
 
 /// The largest difference of the joint angles and of the torques between two runs.
 std::pair<double, double> difference(const SimulationResult& a, const SimulationResult& b) {

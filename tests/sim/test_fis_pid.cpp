@@ -7,25 +7,14 @@
 #include "rrr/app/assembly.hpp"
 #include "rrr/io/results.hpp"
 #include "support.hpp"
+#include "support/closed_loop.hpp"
 
 using namespace rrr;
+using test::config_with;
+using test::data;
+using test::run;
 
 namespace {
-
-std::string data(const std::string& file) {
-  return std::string(RRR_SOURCE_DIR) + "/tests/data/fis/" + file;
-}
-
-Config config_with(const std::string& controllers, std::vector<std::string> more = {}) {
-  more.push_back("controllers=" + controllers);
-  return load_default_config(more);
-}
-
-SimulationResult run(const Config& c, size_t k) {
-  const auto trajectory = make_trajectory(c.trajectory);
-  return simulate(c.manipulator, *trajectory, make_control_law(c.controllers[k], c.manipulator),
-                  c.simulation);
-}
 
 void require_identical(const SimulationResult& a, const SimulationResult& b) {
   REQUIRE(a.samples.size() == b.samples.size());

@@ -10,7 +10,7 @@
 #include "rrr/io/tuned_parameters.hpp"
 #include "support.hpp"
 #include "support/files.hpp"
-#include "support/process.hpp"
+#include "support/gene_config.hpp"
 
 namespace fs = std::filesystem;
 using namespace rrr;
@@ -19,13 +19,12 @@ namespace {
 
 std::string config_text(const std::string& controller, const std::string& genes,
                         const std::string& extra = "") {
-  return "controllers:\n"
-         "  - {name: pd, type: pd, kp: 10, kd: 1}\n"
-         "  - {name: pid, type: pid, kp: 10, ki: 2, kd: 1}\n"
-         "  - {name: fuzzy_pd, type: fuzzy_pd, scaling: auto, kp: 10, kd: 1}\n"
-         "tuning:\n"
-         "  controller: " +
-         controller + "\n  genes: " + genes + "\n" + extra;
+  return test::genes_config_text(
+      "  - {name: pd, type: pd, kp: 10, kd: 1}\n"
+      "  - {name: pid, type: pid, kp: 10, ki: 2, kd: 1}\n"
+      "  - {name: fuzzy_pd, type: fuzzy_pd, scaling: auto, kp: 10, "
+      "kd: 1}\n",
+      controller, genes, extra);
 }
 
 Config parsed(const std::string& controller, const std::string& genes,
@@ -53,38 +52,26 @@ TEST_CASE("tuning.mf and tuning.genes' mf, rules, weights read and written back"
 
 TEST_CASE("mf, rules and weights refused at load where they do not apply, the key named",
           "[tuning][genes][config]") {
-  struct Case {
-    std::string controller, genes, extra, key, says;
-  };
-  const std::vector<Case> cases{
-      {"pd", "mf", "", "c.yaml:7:10: tuning.genes ",
-       "names mf, which 'pd' (pd) does not have: a pd controller has no fuzzy system"},
-      {"pid", "rules", "", "c.yaml:7:10: tuning.genes ",
-       "names rules, which 'pid' (pid) does not have: a pid controller has no fuzzy system"},
-      {"pd", "weights", "", "c.yaml:7:10: tuning.genes ", "names weights"},
-      {"fuzzy_pd", "mf", "  mf: [error.E11, error.NB]\n", "c.yaml:8:7: tuning.mf ",
-       "'error.NB': variable 'e_hat' has no set 'NB'"},
-      {"fuzzy_pd", "mf", "  mf: torque.*\n", "c.yaml:8:7: tuning.mf ",
-       "the system has no variable 'torque'"},
-      {"fuzzy_pd", "scaling", "  mf: error.*\n", "c.yaml:8:7: tuning.mf ",
-       "chooses the sets of the mf genes, which tuning.genes does not list"},
-      {"fuzzy_pd", "[breakpoints, mf]", "", "c.yaml:7:10: tuning.genes ",
-       "names both breakpoints and mf"},
-      {"fuzzy_pd", "rules", "  integer: milxpm\n", "c.yaml:8:12: tuning.integer ",
-       "milxpm (MATLAB's mixed-integer operators) is not available"},
-      {"fuzzy_pd", "mf", "  mf: []\n", "c.yaml:8:7: tuning.mf ", "lists no name"},
-  };
-  for (const Case& k : cases) {
-    INFO(k.controller << " " << k.genes << " " << k.extra);
-    try {
-      parsed(k.controller, k.genes, k.extra);
-      FAIL("accepted");
-    } catch (const ConfigError& e) {
-      INFO(e.what());
-      CHECK(std::string(e.what()).find(k.key) != std::string::npos);
-      CHECK(std::string(e.what()).find(k.says) != std::string::npos);
-    }
-  }
+  test::require_refused(
+      {
+          {"pd", "mf", "", "c.yaml:7:10: tuning.genes ",
+           "names mf, which 'pd' (pd) does not have: a pd controller has no fuzzy system"},
+          {"pid", "rules", "", "c.yaml:7:10: tuning.genes ",
+           "names rules, which 'pid' (pid) does not have: a pid controller has no fuzzy system"},
+          {"pd", "weights", "", "c.yaml:7:10: tuning.genes ", "names weights"},
+          {"fuzzy_pd", "mf", "  mf: [error.E11, error.NB]\n", "c.yaml:8:7: tuning.mf ",
+           "'error.NB': variable 'e_hat' has no set 'NB'"},
+          {"fuzzy_pd", "mf", "  mf: torque.*\n", "c.yaml:8:7: tuning.mf ",
+           "the system has no variable 'torque'"},
+          {"fuzzy_pd", "scaling", "  mf: error.*\n", "c.yaml:8:7: tuning.mf ",
+           "chooses the sets of the mf genes, which tuning.genes does not list"},
+          {"fuzzy_pd", "[breakpoints, mf]", "", "c.yaml:7:10: tuning.genes ",
+           "names both breakpoints and mf"},
+          {"fuzzy_pd", "rules", "  integer: milxpm\n", "c.yaml:8:12: tuning.integer ",
+           "milxpm (MATLAB's mixed-integer operators) is not available"},
+          {"fuzzy_pd", "mf", "  mf: []\n", "c.yaml:8:7: tuning.mf ", "lists no name"},
+      },
+      parsed);
 }
 
 TEST_CASE("tune refuses a tuning.mf naming no set with exit 2, writing nothing",
@@ -92,13 +79,8 @@ TEST_CASE("tune refuses a tuning.mf naming no set with exit 2, writing nothing",
   const std::string d = test::scratch_path("fis-genes", "refused");
   fs::remove_all(d);
   fs::create_directories(d);
-  std::ofstream(d + "/c.yaml") << config_text("fuzzy_pd", "mf", "  mf: [output1.U14]\n");
-  const test::Outcome o = test::rrr_sim("tune -q " + d + "/c.yaml -o " + d + "/out");
-  INFO(o.err);
-  CHECK(o.status == 2);
-  CHECK(o.err.find("error: " + d + "/c.yaml:8:7: tuning.mf ") == 0);
-  CHECK(o.err.find('\n') == o.err.size() - 1);  // one line
-  CHECK_FALSE(fs::exists(d + "/out"));
+  test::require_tune_refused(d, config_text("fuzzy_pd", "mf", "  mf: [output1.U14]\n"),
+                             "8:7: tuning.mf ");
 }
 
 TEST_CASE("tuning.mf's aliases error, rate follow the controller's inputs, not positions",

@@ -13,7 +13,7 @@
 #include "rrr/tuning/tuned_genes.hpp"
 #include "support.hpp"
 #include "support/files.hpp"
-#include "support/process.hpp"
+#include "support/gene_config.hpp"
 
 namespace fs = std::filesystem;
 using namespace rrr;
@@ -25,16 +25,14 @@ const FuzzyScaling kReference{12.5, 0.75, 3.0};
 /// A config of the paper's case tuning `controller` with these genes (YAML, "" = not given).
 std::string config_text(const std::string& controller, const std::string& genes,
                         const std::string& extra = "") {
-  return "controllers:\n"
-         "  - {name: pd, type: pd, kp: 10, kd: 1}\n"
-         "  - {name: fuzzy_pd, type: fuzzy_pd, scaling: auto, kp: 10, kd: 1}\n"
-         "  - {name: pd0, type: pd, kp: 10, kd: 0}\n"
-         "  - name: push\n"
-         "    type: open_loop\n"
-         "    torque: {type: sine, amplitude: [0.1, 0.1, 0.1], frequency: [1, 1, 1]}\n"
-         "tuning:\n"
-         "  controller: " +
-         controller + "\n" + (genes.empty() ? "" : "  genes: " + genes + "\n") + extra;
+  return test::genes_config_text(
+      "  - {name: pd, type: pd, kp: 10, kd: 1}\n"
+      "  - {name: fuzzy_pd, type: fuzzy_pd, scaling: auto, kp: 10, kd: 1}\n"
+      "  - {name: pd0, type: pd, kp: 10, kd: 0}\n"
+      "  - name: push\n"
+      "    type: open_loop\n"
+      "    torque: {type: sine, amplitude: [0.1, 0.1, 0.1], frequency: [1, 1, 1]}\n",
+      controller, genes, extra);
 }
 
 Config parsed(const std::string& controller, const std::string& genes,
@@ -134,37 +132,25 @@ TEST_CASE("tuning.genes reads a list in any order, `both` as breakpoints and sca
 
 TEST_CASE("tuning.genes refused at load: a group the controller lacks, an empty or repeated list",
           "[tuning][genes][config]") {
-  struct Case {
-    std::string controller, genes, extra, key, says;
-  };
-  const std::vector<Case> cases{
-      {"pd", "breakpoints", "", "c.yaml:10:10: tuning.genes ",
-       "names breakpoints, which 'pd' (pd) does not have: a pd controller has no fuzzy sets"},
-      {"pd", "[gains, scaling]", "", "c.yaml:10:10: tuning.genes ",
-       "names scaling, which 'pd' (pd) does not have: a pd controller has no scaling factors"},
-      {"pd", "[]", "", "c.yaml:10:10: tuning.genes ", "lists no group"},
-      {"pd", "[gains, gains]", "", "c.yaml:10:10: tuning.genes ", "lists gains twice"},
-      {"fuzzy_pd", "[both, scaling]", "", "c.yaml:10:10: tuning.genes ", "lists scaling twice"},
-      {"pd", "[gains, mass]", "", "c.yaml:10:18: tuning.genes ", "must be one of breakpoints"},
-      {"fuzzy_pd", "gains", "", "c.yaml:10:10: tuning.genes ",
-       "names gains, which 'fuzzy_pd' (fuzzy_pd) does not have: a fuzzy_pd controller has no "
-       "gain of its own to tune (its kp and kd feed level 1"},
-      {"pd0", "", "", "c.yaml:9:15: tuning.controller ",
-       "'pd0' (pd) tunes gains by default, but its kd is 0, which K = K_ref 2^g cannot move"},
-      {"pd", "gains", "  gain_octaves: 0.3\n", "c.yaml:11:17: tuning.gain_octaves ",
-       "must be a multiple of the genes' grid step 2^-6 (got 0.3)"},
-  };
-  for (const Case& k : cases) {
-    INFO(k.controller << " " << k.genes);
-    try {
-      parsed(k.controller, k.genes, k.extra);
-      FAIL("accepted");
-    } catch (const ConfigError& e) {
-      INFO(e.what());
-      CHECK(std::string(e.what()).find(k.key) != std::string::npos);
-      CHECK(std::string(e.what()).find(k.says) != std::string::npos);
-    }
-  }
+  test::require_refused(
+      {
+          {"pd", "breakpoints", "", "c.yaml:10:10: tuning.genes ",
+           "names breakpoints, which 'pd' (pd) does not have: a pd controller has no fuzzy sets"},
+          {"pd", "[gains, scaling]", "", "c.yaml:10:10: tuning.genes ",
+           "names scaling, which 'pd' (pd) does not have: a pd controller has no scaling factors"},
+          {"pd", "[]", "", "c.yaml:10:10: tuning.genes ", "lists no group"},
+          {"pd", "[gains, gains]", "", "c.yaml:10:10: tuning.genes ", "lists gains twice"},
+          {"fuzzy_pd", "[both, scaling]", "", "c.yaml:10:10: tuning.genes ", "lists scaling twice"},
+          {"pd", "[gains, mass]", "", "c.yaml:10:18: tuning.genes ", "must be one of breakpoints"},
+          {"fuzzy_pd", "gains", "", "c.yaml:10:10: tuning.genes ",
+           "names gains, which 'fuzzy_pd' (fuzzy_pd) does not have: a fuzzy_pd controller has no "
+           "gain of its own to tune (its kp and kd feed level 1"},
+          {"pd0", "", "", "c.yaml:9:15: tuning.controller ",
+           "'pd0' (pd) tunes gains by default, but its kd is 0, which K = K_ref 2^g cannot move"},
+          {"pd", "gains", "  gain_octaves: 0.3\n", "c.yaml:11:17: tuning.gain_octaves ",
+           "must be a multiple of the genes' grid step 2^-6 (got 0.3)"},
+      },
+      parsed);
   // An open-loop controller is no tuning.controller: the tune refuses it before anything runs.
   CHECK_THROWS_WITH(tuning_controller(parsed("push", "")),
                     Catch::Contains("tuning.controller: 'push' is not a closed-loop controller"));
@@ -177,13 +163,7 @@ TEST_CASE("tune refuses genes the controller lacks with exit 2, writing nothing"
   fs::create_directories(d);
   for (const std::string genes : {"breakpoints", "[]"}) {
     INFO(genes);
-    std::ofstream(d + "/c.yaml") << config_text("pd", genes);
-    const test::Outcome o = test::rrr_sim("tune -q " + d + "/c.yaml -o " + d + "/out");
-    INFO(o.err);
-    CHECK(o.status == 2);
-    CHECK(o.err.find("error: " + d + "/c.yaml:10:10: tuning.genes ") == 0);
-    CHECK(o.err.find('\n') == o.err.size() - 1);  // one line
-    CHECK_FALSE(fs::exists(d + "/out"));
+    test::require_tune_refused(d, config_text("pd", genes), "10:10: tuning.genes ");
   }
   // The same by --set: the --set named.
   const test::Outcome s = test::rrr_sim(
