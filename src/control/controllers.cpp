@@ -5,9 +5,13 @@
 
 namespace rrr {
 
-void fis_input_values(const FuzzyScaling& scaling, const FisInputs& inputs,
-                      const InferenceSystem& fis, const ActuatorSignal& s, double* x,
-                      FuzzyTrace& trace) {
+namespace {
+
+// fis_input_values' body, inlined into FuzzyController::torque (the hot path) and kept whole
+// for the other callers.
+inline void input_values(const FuzzyScaling& scaling, const FisInputs& inputs,
+                         const InferenceSystem& fis, const ActuatorSignal& s, double* x,
+                         FuzzyTrace& trace) {
   const auto& in = fis.description().inputs;
   for (int j = 0; j < inputs.count; ++j) {
     const double lo = in[size_t(j)].lo, hi = in[size_t(j)].hi;
@@ -29,9 +33,17 @@ void fis_input_values(const FuzzyScaling& scaling, const FisInputs& inputs,
   }
 }
 
+}  // namespace
+
+void fis_input_values(const FuzzyScaling& scaling, const FisInputs& inputs,
+                      const InferenceSystem& fis, const ActuatorSignal& s, double* x,
+                      FuzzyTrace& trace) {
+  input_values(scaling, inputs, fis, s, x, trace);
+}
+
 double FuzzyController::torque(const ActuatorSignal& s, FuzzyTrace& trace) const {
   double x[kMaxFuzzyInputs];
-  fis_input_values(scaling_, inputs_, fis_, s, x, trace);
+  input_values(scaling_, inputs_, fis_, s, x, trace);
   trace.u_hat = fis_.evaluate_one(x, 0);
   return scaling_.su * trace.u_hat;
 }

@@ -256,10 +256,13 @@ double InferenceSystem::defuzzify(const double* x, const Firing& f, int o) const
 
 double InferenceSystem::evaluate_one(const double* x_in, int output) const {
   std::array<double, kMaxInputs> x;
+  if (two_partitions_) {  // the paper's fuzzy PD: its two inputs, then the two-set path
+    x[0] = std::clamp(x_in[0], inputs_[0].lo, inputs_[0].hi);
+    x[1] = std::clamp(x_in[1], inputs_[1].lo, inputs_[1].hi);
+    if (!std::isnan(x[0]) && !std::isnan(x[1])) return two_partitions_min_max(x.data(), output);
+  }
   for (int w = 0; w < n_in_; ++w)
     x[size_t(w)] = std::clamp(x_in[w], inputs_[size_t(w)].lo, inputs_[size_t(w)].hi);
-  if (two_partitions_ && !std::isnan(x[0]) && !std::isnan(x[1]))
-    return two_partitions_min_max(x.data(), output);
   Active a;
   active_sets(x.data(), a);
   if (partition_min_max_) return partition_min_max(a, output);
