@@ -32,6 +32,7 @@ add_executable(rrr-tests
                cli/test_search_needs.cpp
                cli/test_tune_names.cpp
                cli/test_work_bounds.cpp
+               control/test_anti_windup.cpp
                control/test_control.cpp
                control/test_exact_centroid.cpp
                control/test_fis.cpp
@@ -41,6 +42,7 @@ add_executable(rrr-tests
                control/test_sensing.cpp
                io/test_c_export.cpp
                io/test_c_export_fis.cpp
+               io/test_c_export_schedule.cpp
                io/test_c_export_shapes.cpp
                io/test_config.cpp
                io/test_config_docs.cpp
