@@ -257,7 +257,7 @@ TuneOutcome tune(const Config& config, const TuneOptions& opt) {
   so.resume = started.resume;
   so.stop = opt.stop;
   so.cut = opt.cut;
-  so.columns = {layout, fuzzy.type == ControllerType::FuzzyPd};
+  so.columns = {layout};
   so.initial = opt.initial_population;
   // With a scaling, a gain or the fuzzy system's own genes tuned, the search starts from the
   // reference controller (g = 0, on every grid; with the breakpoints too, its breakpoints rounded

@@ -113,10 +113,10 @@ TEST_CASE("history.csv's best and mean are of the feasible candidates, empty whe
   scaling.groups = {GeneGroup::Scaling};
   ga::Report s = r;
   s.best = {1.0, -0.5, 0.25};
-  const std::string fis = history_row(s, HistoryColumns{scaling, false});
+  const std::string fis = history_row(s, HistoryColumns{scaling});
   CHECK(fis == "0,0,123,123,,,,,0,1,-0.5,0.25\n");
   // A row for four genes in a file of three is a programming error, not a row.
-  CHECK_THROWS_AS(history_row(r, HistoryColumns{scaling, false}), std::logic_error);
+  CHECK_THROWS_AS(history_row(r, HistoryColumns{scaling}), std::logic_error);
 }
 
 TEST_CASE("A tune that finds nothing feasible leaves history.csv's fitness cells empty",

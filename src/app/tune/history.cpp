@@ -54,14 +54,8 @@ std::string history_row(const ga::Report& r, const HistoryColumns& columns) {
   auto cells = [&](const double* v, size_t n) {
     for (size_t k = 0; k < n; ++k) s += "," + (v ? format_number(v[k]) : std::string());
   };
-  const double fixed[4] = {layout.error.s1, layout.error.s2, layout.rate.s1, layout.rate.s2};
   const size_t breakpoints = layout.count(GeneGroup::Breakpoints);  // 4 or 0, the first genes
-  if (!has_best)
-    cells(nullptr, 4);
-  else if (breakpoints > 0)
-    cells(r.best.data(), 4);
-  else
-    cells(columns.has_breakpoints ? fixed : nullptr, 4);
+  cells(has_best && breakpoints > 0 ? r.best.data() : nullptr, 4);
   s += "," + format_number(r.feasible_fraction);
   cells(has_best ? r.best.data() + breakpoints : nullptr, layout.dimension() - breakpoints);
   return s + "\n";

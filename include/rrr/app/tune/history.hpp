@@ -17,14 +17,13 @@
 namespace rrr {
 
 /// history.csv's columns for a layout (interface.md: its columns kept, in its order; new ones
-/// at the end): the four best_<breakpoint> columns always, holding the tuned breakpoints, or
-/// the controller's fixed ones (tuning.genes: scaling), or empty cells for an imported
-/// controller (type: fis, or any controller without fuzzy sets); then feasible_fraction; then
-/// a best_<gene> column per other gene of the layout (best_g_se, best_g_sce, best_g_su when
-/// the scaling is tuned, best_g_kp ... for the gains).
+/// at the end; model.md "Round-4 decisions"): the four best_<breakpoint> columns always,
+/// holding the tuned breakpoints, empty when the breakpoints are not tuned; then
+/// feasible_fraction; then a best_<gene> column per other gene of the layout (best_g_se,
+/// best_g_sce, best_g_su when the scaling is tuned, best_g_kp ... for the gains, best_mf_...,
+/// best_rule..., best_w_rule...).
 struct HistoryColumns {
-  GeneLayout layout;            ///< what the search's genes are (its error, rate: the fixed ones)
-  bool has_breakpoints = true;  ///< false: not a fuzzy_pd, no breakpoints to write
+  GeneLayout layout;  ///< what the search's genes are
 };
 
 /// The header line of the columns.
