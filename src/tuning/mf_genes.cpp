@@ -112,13 +112,28 @@ std::string plain(const std::string& s) {
   return out;
 }
 
-/// The variable index a name means (its own name, else an alias), -1 if none.
+/// The column-name part of each set of v: its plain name, or, when two sets of v share one
+/// (names differing only in characters plain() replaces, a repeated or an empty name), every
+/// set's plain name after its position (s1_, s2_, ...): a column name stays unique, and one
+/// name (mf_<in|out><variable>_<set part>_<parameter>) reads back to one parameter.
+std::vector<std::string> set_parts(const FuzzyVariable& v) {
+  std::vector<std::string> parts;
+  for (const FuzzySet& s : v.sets) parts.push_back(plain(s.name));
+  std::vector<std::string> sorted = parts;
+  std::sort(sorted.begin(), sorted.end());
+  const bool unique = std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end() &&
+                      (sorted.empty() || !sorted.front().empty());
+  if (!unique)
+    for (size_t k = 0; k < parts.size(); ++k)
+      parts[k] = "s" + std::to_string(k + 1) + "_" + parts[k];
+  return parts;
+}
+
+/// The variable index a name means by its own name (by an alias: aliases given), -1 if none.
 int variable_index(const std::vector<FuzzyVariable>& vs, const std::string& name,
-                   const std::vector<std::string>& aliases) {
+                   const std::vector<std::string>* aliases = nullptr) {
   for (size_t k = 0; k < vs.size(); ++k)
-    if (vs[k].name == name) return int(k);
-  for (size_t k = 0; k < vs.size() && k < aliases.size(); ++k)
-    if (aliases[k] == name) return int(k);
+    if (aliases ? k < aliases->size() && (*aliases)[k] == name : vs[k].name == name) return int(k);
   return -1;
 }
 
@@ -143,10 +158,21 @@ std::string select_sets(const FisDescription& d, const std::vector<std::string>&
     if (dot == std::string::npos || dot == 0 || dot + 1 == n.size())
       return "'" + n + "' is not VARIABLE.SET or VARIABLE.*";
     const std::string var = n.substr(0, dot), set = n.substr(dot + 1);
-    int v = variable_index(d.inputs, var, input_aliases);
-    const bool output = v < 0;
-    if (output) v = variable_index(d.outputs, var, output_aliases);
+    // The variable by its own name, else by an alias; a name that is one variable's own and
+    // another's alias is refused: either reading would surprise.
+    const int own_in = variable_index(d.inputs, var), own_out = variable_index(d.outputs, var);
+    const int alias_in = variable_index(d.inputs, var, &input_aliases),
+              alias_out = variable_index(d.outputs, var, &output_aliases);
+    const bool own = own_in >= 0 || own_out >= 0;
+    const bool output = own ? own_in < 0 : alias_in < 0;
+    const int v = own ? (own_in >= 0 ? own_in : own_out) : (alias_in >= 0 ? alias_in : alias_out);
     if (v < 0) return "'" + n + "': the system has no variable '" + var + "'";
+    const int other = alias_in >= 0 ? alias_in : alias_out;
+    const bool other_output = alias_in < 0;
+    if (own && other >= 0 && (other != v || other_output != output))
+      return "'" + n + "': '" + var + "' is the name of " + (output ? "output " : "input ") +
+             std::to_string(v + 1) + " and the alias of " + (other_output ? "output " : "input ") +
+             std::to_string(other + 1) + ": name it by its other name";
     const FuzzyVariable& fv = output ? d.outputs[size_t(v)] : d.inputs[size_t(v)];
     if (set == "*") {
       add_all(output, v);
@@ -177,6 +203,7 @@ std::vector<MfGene> mf_genes(const FisDescription& d, const std::vector<SetRef>&
     const auto [lo, hi] = position_bounds(v, inputs);
     const double hw_u = 0.5 * (hi - lo);
     const std::string role = roles(s.type, inputs);
+    const std::string set_part = set_parts(v)[size_t(r.set)];
     for (int k = 0; k < int(role.size()); ++k) {
       const double p0 = s.p[size_t(k)];
       MfGene g{r,
@@ -186,7 +213,7 @@ std::vector<MfGene> mf_genes(const FisDescription& d, const std::vector<SetRef>&
                0.0,
                0.0,
                std::string(r.output ? "mf_out" : "mf_in") + std::to_string(r.variable + 1) + "_" +
-                   plain(s.name) + "_" + std::to_string(k + 1)};
+                   set_part + "_" + std::to_string(k + 1)};
       const char c = role[size_t(k)];
       if (c == 'P' || c == 'C') {
         // A Sugeno slope within +-hw_u / hw_input, displaced in those units.
