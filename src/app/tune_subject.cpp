@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rrr/app/tune_subject.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
@@ -10,15 +11,32 @@
 
 namespace rrr {
 
+namespace {
+
+bool same_scaling(const FuzzyScaling& a, const FuzzyScaling& b) {
+  return a.se == b.se && a.sce == b.sce && a.su == b.su && a.si == b.si;
+}
+
+bool same_breakpoints(Breakpoints a, Breakpoints b) {
+  return a.s1 == b.s1 && a.s2 == b.s2;
+}
+
+}  // namespace
+
 TuneSubject tune_subject(const Assembly& a, std::shared_ptr<const Level1> level1_given) {
   TuneSubject s;
   s.controller = tuning_controller(a.config);
   s.fuzzy = level1_tuned(s.controller.type);
   if (s.fuzzy) {
+    // Level 1's PD sets the torque bound and f_ref whatever S_ref is (model.md 6: the bound
+    // defaults to the PD run's peak); S_ref ("Round-4 decisions") is level 1's scaling under
+    // `scaling: auto` or with the breakpoints tuned (the paper's tune), else the configured.
     s.l1 = level1_given ? *level1_given : level1(a, s.controller);
     s.reference = s.l1.pd_run;
-    s.scaling = s.l1.scaling;
+    s.level1_reference = scaling_reference_level1(a.config.tuning, s.controller);
+    s.scaling = s.level1_reference ? s.l1.scaling : s.controller.scaling;
   } else {
+    s.scaling = s.controller.scaling;  // a fis_pid's inputs' (the others have none)
     // A fis_pid's scaling: auto follows its kp and kd through level 1, which its gains genes
     // change: the tune takes its scaling as numbers (a run's config.yaml holds level 1's).
     if (s.controller.scaling_auto)
@@ -45,16 +63,25 @@ std::vector<ControllerRun> comparison_rows(const Assembly& a, const TuneSubject&
   if (!s.fuzzy) return rows;
   // Level 1's fuzzy controllers: the uniform and the paper's fuzzy PD (an imported
   // controller: itself) at level 1's scaling.
-  auto nominal_row = [&](const std::string& name, Breakpoints e, Breakpoints rate) {
-    return run_controller(a, fuzzy_pd_with(s.controller, name, s.scaling, e, rate), nullptr, false);
-  };
-  if (s.controller.type == ControllerType::Fis) {
-    rows.push_back(
-        nominal_row(s.controller.name + "_level1", s.controller.error, s.controller.rate));
+  const ControllerConfig& k = s.controller;
+  std::vector<ControllerConfig> shown;
+  if (k.type == ControllerType::Fis) {
+    shown.push_back(fuzzy_pd_with(k, k.name + "_level1", s.l1.scaling, k.error, k.rate));
   } else {
-    rows.push_back(nominal_row("fuzzy_pd_uniform", kUniformBreakpoints, kUniformBreakpoints));
-    rows.push_back(nominal_row("fuzzy_pd_paper", kTable3Error, kTable3Rate));
+    shown.push_back(fuzzy_pd_with(k, "fuzzy_pd_uniform", s.l1.scaling, kUniformBreakpoints,
+                                  kUniformBreakpoints));
+    shown.push_back(fuzzy_pd_with(k, "fuzzy_pd_paper", s.l1.scaling, kTable3Error, kTable3Rate));
   }
+  // The untuned controller, where the tune starts from it (interface.md round 4): S_ref, its
+  // own breakpoints (the paper's tune of the breakpoints starts from random draws), unless a
+  // row above is that controller already.
+  const ControllerConfig untuned = fuzzy_pd_with(k, k.name, s.scaling, k.error, k.rate);
+  const bool listed = std::any_of(shown.begin(), shown.end(), [&](const ControllerConfig& r) {
+    return same_scaling(r.scaling, untuned.scaling) && same_breakpoints(r.error, untuned.error) &&
+           same_breakpoints(r.rate, untuned.rate);
+  });
+  if (!s.layout.tunes_breakpoints() && !listed) shown.push_back(untuned);
+  for (const ControllerConfig& r : shown) rows.push_back(run_controller(a, r, nullptr, false));
   return rows;
 }
 
@@ -72,8 +99,8 @@ std::string result_text(const TuneSubject& s, const char* algorithm, double boun
   if (s.fuzzy)
     std::snprintf(buf, sizeof buf,
                   "level 1: e_max %.6g rad -> se %.6g, sce %.6g, su %.6g; torque bound %.6g N m\n",
-                  s.reference.result.metrics.e_max, s.scaling.se, s.scaling.sce, s.scaling.su,
-                  bound);
+                  s.reference.result.metrics.e_max, s.l1.scaling.se, s.l1.scaling.sce,
+                  s.l1.scaling.su, bound);
   else
     std::snprintf(buf, sizeof buf,
                   "reference: %s untuned, max |tau| %.6g N m, max_e_xy %.6g m; torque bound %.6g "
@@ -81,6 +108,13 @@ std::string result_text(const TuneSubject& s, const char* algorithm, double boun
                   s.controller.name.c_str(), s.reference.result.metrics.max_abs_tau_all,
                   s.reference.result.metrics.max_e_xy, bound);
   std::string text = buf;
+  const char* reference = s.level1_reference ? "level 1's" : "the configured";
+  if (s.fuzzy && !s.level1_reference) {
+    std::snprintf(buf, sizeof buf,
+                  "scaling reference: the configured se %.6g, sce %.6g, su %.6g (not level 1's)\n",
+                  s.scaling.se, s.scaling.sce, s.scaling.su);
+    text += buf;
+  }
   if (layout.tunes_breakpoints()) {
     const size_t b = layout.offset(GeneGroup::Breakpoints);
     std::snprintf(buf, sizeof buf,
@@ -88,13 +122,20 @@ std::string result_text(const TuneSubject& s, const char* algorithm, double boun
                   x[b], x[b + 1], x[b + 2], x[b + 3]);
     text += buf;
   }
-  if (layout.tunes_scaling()) {
+  if (layout.tunes_scaling() && layout.scales_output) {
     const size_t g = layout.offset(GeneGroup::Scaling);
     std::snprintf(buf, sizeof buf,
-                  "level 2 (%s): scaling se %.6g, sce %.6g, su %.6g (2^g of level 1's, g = %.6g, "
+                  "level 2 (%s): scaling se %.6g, sce %.6g, su %.6g (2^g of %s, g = %.6g, "
                   "%.6g, %.6g)\n",
-                  algorithm, best.scaling.se, best.scaling.sce, best.scaling.su, x[g], x[g + 1],
-                  x[g + 2]);
+                  algorithm, best.scaling.se, best.scaling.sce, best.scaling.su, reference, x[g],
+                  x[g + 1], x[g + 2]);
+    text += buf;
+  } else if (layout.tunes_scaling()) {  // a fis_pid's inputs only
+    const size_t g = layout.offset(GeneGroup::Scaling);
+    std::snprintf(buf, sizeof buf,
+                  "level 2 (%s): scaling se %.6g, sce %.6g (2^g of the configured, g = %.6g, "
+                  "%.6g)\n",
+                  algorithm, best.scaling.se, best.scaling.sce, x[g], x[g + 1]);
     text += buf;
   }
   if (layout.tunes_gains()) {

@@ -13,17 +13,28 @@ bool level1_tuned(ControllerType t) {
   return t == ControllerType::FuzzyPd || t == ControllerType::Fis;
 }
 
+bool has_scaling(ControllerType t) {
+  return level1_tuned(t) || t == ControllerType::FisPid;
+}
+
+bool scaling_reference_level1(const TuningConfig& t, const ControllerConfig& c) {
+  const GeneGroups g = genes_of(t, c);
+  return level1_tuned(c.type) &&
+         (c.scaling_auto || std::find(g.begin(), g.end(), GeneGroup::Breakpoints) != g.end());
+}
+
 bool tunable_type(ControllerType t) {
   return t != ControllerType::OpenLoop;
 }
 
 std::vector<GainField> gain_fields(ControllerType t) {
   // A fuzzy controller's kp and kd feed level 1: its integral gain ki (the fuzzy PD + I's) is
-  // its own; a PID's law is in kp, ki and kd; every other closed-loop controller's (pd,
-  // pd_gravity, computed_torque: their model terms need no gain) in kp and kd.
+  // its own; a PID's law is in kp, ki and kd, and so is a gain-scheduled PID's (its base
+  // gains, model.md 6c); every other closed-loop controller's (pd, pd_gravity,
+  // computed_torque: their model terms need no gain) in kp and kd.
   if (!tunable_type(t)) return {};
   if (level1_tuned(t)) return {{"ki", &ControllerConfig::ki}};
-  if (t == ControllerType::Pid)
+  if (t == ControllerType::Pid || t == ControllerType::FisPid)
     return {{"kp", &ControllerConfig::kp},
             {"ki", &ControllerConfig::ki},
             {"kd", &ControllerConfig::kd}};
@@ -57,12 +68,13 @@ std::shared_ptr<const FisDescription> start_system(const ControllerConfig& c) {
   if (c.type == ControllerType::FuzzyPd)
     return std::make_shared<const FisDescription>(
         fuzzy_pd_description(c.error, c.rate, c.inference, c.name));
-  return c.type == ControllerType::Fis ? c.fis : nullptr;
+  return c.type == ControllerType::Fis || c.type == ControllerType::FisPid ? c.fis : nullptr;
 }
 
 GeneLayout gene_layout(const TuningConfig& t, const ControllerConfig& c,
                        const FuzzyScaling& scaling) {
   GeneLayout l{genes_of(t, c), scaling, c.error, c.rate, {}, t.gain_octaves, nullptr, {}, {}};
+  l.scales_output = c.type != ControllerType::FisPid;
   if (l.tunes_gains())
     for (const GainField& k : gain_fields(c.type)) l.gains.push_back({k.name, c.*k.value});
   if (tunes_system(l.groups)) l.system = start_system(c);
@@ -80,19 +92,21 @@ ControllerConfig with_candidate(const ControllerConfig& c, const std::string& na
                                 const Candidate& x) {
   ControllerConfig k = c;
   k.name = name;
-  if (level1_tuned(c.type)) {
+  if (has_scaling(c.type)) {
     k.scaling_auto = false;
     k.scaling = x.scaling;
     k.error = x.error;
     k.rate = x.rate;
   }
-  // A tuned description makes an imported controller of the candidate's system, its
-  // centroid the fuzzy PD's (exact, or MATLAB's on `samples` points): the same law at the
-  // start, bit for bit. tuned.yaml names the file its system is written to.
+  // A tuned description makes a fuzzy PD an imported controller of the candidate's system,
+  // its centroid the fuzzy PD's (exact, or MATLAB's on `samples` points): the same law at the
+  // start, bit for bit; an imported controller or a schedule keeps its type. tuned.yaml names
+  // the file its system is written to.
   if (x.system) {
-    if (k.type == ControllerType::FuzzyPd)
+    if (k.type == ControllerType::FuzzyPd) {
       k.centroid = k.samples > 1 ? ImportedCentroid::Matlab : ImportedCentroid::Exact;
-    k.type = ControllerType::Fis;
+      k.type = ControllerType::Fis;
+    }
     k.fis = x.system;
   }
   // The candidate's gains are the layout's, which are gain_fields' in order.
@@ -110,7 +124,7 @@ std::string missing_group(const ControllerConfig& c, GeneGroup g) {
         return "its sets are the file's own, so level 2 has no breakpoints to tune";
       return "a " + type + " controller has no fuzzy sets, so no breakpoints to tune";
     case GeneGroup::Scaling:
-      if (level1_tuned(c.type)) return "";
+      if (has_scaling(c.type)) return "";
       return "a " + type + " controller has no scaling factors";
     case GeneGroup::Mf:
     case GeneGroup::Rules:

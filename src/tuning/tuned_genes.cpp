@@ -43,7 +43,12 @@ std::string genes_text(const GeneGroups& groups) {
 FuzzyScaling scaled(const FuzzyScaling& level1, double g_se, double g_sce, double g_su) {
   // exp2 of an integer is exact (a power of two), so g = 0 and g = 1 give the reference's
   // factor and twice it bit for bit.
-  return {level1.se * std::exp2(g_se), level1.sce * std::exp2(g_sce), level1.su * std::exp2(g_su)};
+  // S_i (a FIS reading the integral) is no gene: kept.
+  FuzzyScaling s = level1;
+  s.se *= std::exp2(g_se);
+  s.sce *= std::exp2(g_sce);
+  s.su *= std::exp2(g_su);
+  return s;
 }
 
 bool tunes_system(const GeneGroups& groups) {
@@ -62,7 +67,7 @@ size_t GeneLayout::count(GeneGroup g) const {
     case GeneGroup::Breakpoints:
       return 4;
     case GeneGroup::Scaling:
-      return 3;
+      return scales_output ? 3 : 2;
     case GeneGroup::Gains:
       return gains.size();
     case GeneGroup::Mf:
@@ -93,7 +98,8 @@ size_t GeneLayout::dimension() const {
 std::vector<std::string> GeneLayout::names() const {
   std::vector<std::string> n;
   if (tunes_breakpoints()) n = {"s1_error", "s2_error", "s1_rate", "s2_rate"};
-  if (tunes_scaling()) n.insert(n.end(), {"g_se", "g_sce", "g_su"});
+  if (tunes_scaling()) n.insert(n.end(), {"g_se", "g_sce"});
+  if (tunes_scaling() && scales_output) n.push_back("g_su");
   if (tunes_gains())
     for (const TunedGain& k : gains) n.push_back("g_" + k.name);
   if (tunes(GeneGroup::Mf))
@@ -120,7 +126,7 @@ Candidate GeneLayout::decode(const ga::Genes& x) const {
   }
   if (tunes_scaling()) {
     const size_t s = offset(GeneGroup::Scaling);
-    c.scaling = scaled(level1, x[s], x[s + 1], x[s + 2]);
+    c.scaling = scaled(level1, x[s], x[s + 1], scales_output ? x[s + 2] : 0.0);
   }
   if (tunes_gains()) {
     // K = K_ref 2^g (model.md 6c): exact at integer g, as the scaling.

@@ -242,9 +242,8 @@ TEST_CASE(
       "    kp: 10\n"
       "    kd: 1\n";
   tune_built_in_and_imported(dir, common);
-  // The same surface, the same trajectories: the same objectives, the same search. The
-  // breakpoint columns hold the built-in controller's fixed breakpoints; the imported one has
-  // none (its sets are the file's own): empty cells.
+  // The same surface, the same trajectories: the same objectives, the same search. Neither
+  // tunes breakpoints: the breakpoint columns are empty in both.
   std::vector<std::vector<std::string>> ba, bb;
   CHECK(history_but_breakpoints(dir + "/a/history.csv", &ba) ==
         history_but_breakpoints(dir + "/b/history.csv", &bb));
@@ -252,7 +251,7 @@ TEST_CASE(
   for (size_t r = 1; r < ba.size(); ++r)
     for (size_t k = 0; k < 4; ++k) {
       INFO(r << " " << k);
-      CHECK_FALSE(ba[r][k].empty());
+      CHECK(ba[r][k].empty());
       CHECK(bb[r][k].empty());
     }
   const std::vector<std::vector<std::string>> ra = text_rows(dir + "/a/summary.csv"),
@@ -266,13 +265,15 @@ TEST_CASE(
       INFO(header[k]);
       CHECK(ra.back()[k] == rb.back()[k]);
     }
-  // Its tuned.yaml runs what the tune found.
+  // Its tuned.yaml runs what the tune found, beside the untuned controller it keeps.
   const Outcome again = rrr_sim("run -q " + dir + "/b/tuned.yaml -o " + dir + "/again");
   REQUIRE(again.status == 0);
   const std::vector<std::vector<std::string>> run = text_rows(dir + "/again/summary.csv");
-  REQUIRE(run.size() == 2);
+  REQUIRE(run.size() == 3);
   CHECK(run[1][0] == "fuzzy_pd_tuned");
   CHECK(run[1][1] == rb.back()[1]);
+  CHECK(run[2][0] == "fuzzy_pd");
+  CHECK(run[2][1] == rb[2][1]);  // at level 1's scaling (scaling: auto): the level-1 row
 }
 
 TEST_CASE("An imported controller's summary rows and tuned.yaml carry its own name",
@@ -285,17 +286,21 @@ TEST_CASE("An imported controller's summary rows and tuned.yaml carry its own na
                                dir + "/t");
   INFO(tune.err);
   REQUIRE(tune.status == 0);
+  // The untuned controller at its configured scaling (the tune's S_ref) beside level 1's.
   const std::vector<std::vector<std::string>> rows = text_rows(dir + "/t/summary.csv");
-  REQUIRE(rows.size() == 4);
+  REQUIRE(rows.size() == 5);
   CHECK(rows[1][0] == "pd");
   CHECK(rows[2][0] == "my_flc_level1");
-  CHECK(rows[3][0] == "my_flc_tuned");
-  // tuned.yaml's run: the same row, by the same name.
+  CHECK(rows[3][0] == "my_flc");
+  CHECK(rows[4][0] == "my_flc_tuned");
+  // tuned.yaml's run: the same rows, by the same names.
   REQUIRE(rrr_sim("run -q " + dir + "/t/tuned.yaml -o " + dir + "/run").status == 0);
   const std::vector<std::vector<std::string>> run = text_rows(dir + "/run/summary.csv");
-  REQUIRE(run.size() == 4);  // pd, fuzzy_pd, my_flc_tuned
+  REQUIRE(run.size() == 5);  // pd, fuzzy_pd, my_flc_tuned, my_flc
   CHECK(run[3][0] == "my_flc_tuned");
-  CHECK(run[3][1] == rows[3][1]);
+  CHECK(run[3][1] == rows[4][1]);
+  CHECK(run[4][0] == "my_flc");
+  CHECK(run[4][1] == rows[3][1]);
 }
 
 TEST_CASE("scaling: auto gives an imported controller level 1's scaling, as for fuzzy_pd",

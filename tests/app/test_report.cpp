@@ -13,6 +13,7 @@
 #include <string>
 
 #include "rrr/app/report.hpp"
+#include "rrr/app/report/pages.hpp"
 #include "rrr/io/csv.hpp"
 #include "rrr/io/report_folder.hpp"
 #include "support.hpp"
@@ -258,5 +259,24 @@ TEST_CASE("report: an mf tune's paper rows are fuzzy PDs again, not the tuned sy
                   "--generations 1 -o " +
                   dir)
               .status == 0);
+  check_rows_as_tuned(dir);
+}
+
+TEST_CASE("report: an mf tune of an imported controller draws its untuned rows from the source",
+          "[report][genes]") {
+  // tuned.yaml keeps the untuned my_flc beside my_flc_tuned: the page's my_flc_level1 (level
+  // 1's scaling) and my_flc (its configured scaling) rows are the file's own sets, not the
+  // tuned system's, as the tune ran them.
+  const std::string dir = tmp("fis-mf-tune");
+  REQUIRE(rrr_sim("tune -q " + std::string(RRR_SOURCE_DIR) +
+                  "/configs/my_flc.yaml --set trajectory.duration=1.0 --set "
+                  "simulation.output_dt=2e-3 --set tuning.genes=mf --set 'tuning.mf=[e_hat.*]' "
+                  "--population 6 --generations 2 -o " +
+                  dir)
+              .status == 0);
+  const rrr::TextTable s = rrr::read_text_csv(dir + "/summary.csv");
+  // The test means something only when the tuned system is not the source's.
+  REQUIRE(rrr::cell_number(s, "my_flc_tuned", "max_e_xy") !=
+          rrr::cell_number(s, "my_flc", "max_e_xy"));
   check_rows_as_tuned(dir);
 }

@@ -71,7 +71,9 @@ TEST_CASE("mf genes of the fuzzy PD: tuned.fis beside tuned.yaml, reproducing th
           "[tuning][genes][mf]") {
   TuneOptions t;
   t.dir = dir("mf");
-  const TuneOutcome out = tune(short_case("mf"), t);
+  // scaling: auto: S_ref is level 1's (model.md "Round-4 decisions"), so the start is the
+  // paper's row (at the configured 10, 1, 2 this short case meets a singularity).
+  const TuneOutcome out = tune(short_case("mf", {"controllers.1.scaling=auto"}), t);
   REQUIRE(out.best.size() == 81);
   check_reproduced(t.dir, "fuzzy_pd_tuned", "tuned.fis");
   // The search starts from the configured sets (the paper's, at level 1's scaling): when that

@@ -71,7 +71,8 @@ TEST_CASE("plot.py's Pareto figure of an imported controller draws that tune's c
              " --set trajectory.duration=0.2 --population 4 --generations 1 --pareto 2") == 0);
   REQUIRE(sh(kScripts + "/plot.py " + front + " --rrr-sim " + kBin + " > /dev/null") == 0);
   // The SVG keeps each text as a comment: the legend names every row of the first point's
-  // summary.csv but the tuned one (level 1's PD as "PD", the file's system my_flc_level1).
+  // summary.csv but the tuned one (level 1's PD as "PD", the file's system at level 1's
+  // scaling, my_flc_level1, and at its configured scaling, my_flc).
   const std::string svg = rrr::test::slurp(front + "/plots/pareto.svg");
   std::istringstream summary(rrr::test::slurp(front + "/pareto/0/summary.csv"));
   std::string line;
@@ -79,7 +80,7 @@ TEST_CASE("plot.py's Pareto figure of an imported controller draws that tune's c
   REQUIRE(line.rfind("controller,", 0) == 0);
   std::vector<std::string> rows;
   while (std::getline(summary, line)) rows.push_back(line.substr(0, line.find(',')));
-  CHECK(rows == std::vector<std::string>{"pd", "my_flc_level1", "my_flc_tuned"});
+  CHECK(rows == std::vector<std::string>{"pd", "my_flc_level1", "my_flc", "my_flc_tuned"});
   for (const std::string& r : rows) {
     INFO(r);
     const bool drawn = svg.find("<!-- " + (r == "pd" ? "PD" : r) + " -->") != std::string::npos;

@@ -89,8 +89,9 @@ GridOptimum exhaustive(const rrr::Config& c, int bits, bool tied_only) {
 }
 
 /// The least max_e_xy over every scaling-gene triple on the 2^-bits grid of [-2, 2]
-/// ((4 2^bits + 1)^3 sets), the controller's own breakpoints kept: S = S_level1 2^g
-/// computed here from the genes, apart from the tune's decoding.
+/// ((4 2^bits + 1)^3 sets), the controller's own breakpoints kept: S = S_ref 2^g computed
+/// here from the genes, apart from the tune's decoding; S_ref the configured scaling, which
+/// these configs give as numbers (model.md "Round-4 decisions").
 GridOptimum exhaustive_scaling(const rrr::Config& c, int bits) {
   const int q = 1 << bits;
   std::vector<rrr::ga::Genes> sets;
@@ -98,14 +99,15 @@ GridOptimum exhaustive_scaling(const rrr::Config& c, int bits) {
     for (int j = -2 * q; j <= 2 * q; ++j)
       for (int k = -2 * q; k <= 2 * q; ++k)
         sets.push_back({double(i) / q, double(j) / q, double(k) / q});
-  return best_of(c, sets,
-                 [](const rrr::ControllerConfig& fuzzy, const rrr::FuzzyScaling& level1,
-                    const rrr::ga::Genes& g) {
-                   const rrr::FuzzyScaling s{level1.se * std::exp2(g[0]),
-                                             level1.sce * std::exp2(g[1]),
-                                             level1.su * std::exp2(g[2])};
-                   return rrr::fuzzy_pd_with(fuzzy, "grid", s, fuzzy.error, fuzzy.rate);
-                 });
+  return best_of(
+      c, sets,
+      [](const rrr::ControllerConfig& fuzzy, const rrr::FuzzyScaling&, const rrr::ga::Genes& g) {
+        REQUIRE_FALSE(fuzzy.scaling_auto);
+        const rrr::FuzzyScaling s{fuzzy.scaling.se * std::exp2(g[0]),
+                                  fuzzy.scaling.sce * std::exp2(g[1]),
+                                  fuzzy.scaling.su * std::exp2(g[2])};
+        return rrr::fuzzy_pd_with(fuzzy, "grid", s, fuzzy.error, fuzzy.rate);
+      });
 }
 
 /// The tuned row's max_e_xy and max |tau| of a tune of c under extra overrides.
@@ -123,8 +125,8 @@ Tuned tune(const rrr::Config& c, const std::string& tag) {
   const std::vector<std::vector<std::string>> s = text_rows(t.dir + "/summary.csv");
   REQUIRE(s[0][1] == "max_e_xy");
   REQUIRE(s[0][9] == "max_abs_tau");
-  REQUIRE(s[4][0] == "fuzzy_pd_tuned");
-  return {out.best, std::stod(s[4][1]), std::stod(s[4][9]), out.torque_bound};
+  REQUIRE(s.back()[0] == "fuzzy_pd_tuned");
+  return {out.best, std::stod(s.back()[1]), std::stod(s.back()[9]), out.torque_bound};
 }
 
 /// The default tune (both constraint handlings) returns the grid's optimum at bits 3, and

@@ -168,7 +168,7 @@ TEST_CASE("The layouts' search spaces: [-2, 2] per scaling gene, the unit box on
   CHECK(p.linear[1].a == std::vector<double>{0.0, 0.0, 1.0, -1.0});
 }
 
-TEST_CASE("A tune of the scaling is never worse than level 1's controller, its start",
+TEST_CASE("A tune of the scaling is never worse than the configured controller, its start",
           "[tuning][genes]") {
   TuneOptions t;
   t.dir = dir("scaling");
@@ -177,52 +177,51 @@ TEST_CASE("A tune of the scaling is never worse than level 1's controller, its s
   const TuneOutcome out = tune(base, t);
   REQUIRE(out.best.size() == 3);
   const std::vector<std::vector<std::string>> rows = test::text_rows(t.dir + "/summary.csv");
-  REQUIRE(rows.size() == 5);
+  REQUIRE(rows.size() == 6);
   REQUIRE(rows[0][1] == "max_e_xy");
   REQUIRE(rows[0][9] == "max_abs_tau");
   REQUIRE(rows[3][0] == "fuzzy_pd_paper");  // level 1's scaling, the configured breakpoints
-  REQUIRE(rows[4][0] == "fuzzy_pd_tuned");
+  REQUIRE(rows[4][0] == "fuzzy_pd");        // the start: the configured scaling (S_ref)
+  REQUIRE(rows[5][0] == "fuzzy_pd_tuned");
   auto num = [&](int r, int col) { return std::stod(rows[size_t(r)][size_t(col)]); };
   // The start is feasible here (within the PD's torque), so the result is no worse.
   REQUIRE(rows[0][12] == "status");
-  REQUIRE(rows[3][12] == "ok");
-  REQUIRE(num(3, 9) <= out.torque_bound);
-  CHECK(num(4, 1) <= num(3, 1));
-  CHECK(num(4, 9) <= out.torque_bound);
-  // history.csv: interface.md's columns, the four breakpoint columns holding the
-  // controller's fixed breakpoints, then a column per scaling gene.
+  REQUIRE(rows[4][12] == "ok");
+  REQUIRE(num(4, 9) <= out.torque_bound);
+  CHECK(num(5, 1) <= num(4, 1));
+  CHECK(num(5, 9) <= out.torque_bound);
+  // history.csv: interface.md's columns, the four breakpoint columns empty (not tuned), then
+  // a column per scaling gene.
   CHECK(first_line(t.dir + "/history.csv") ==
         kSpecHistoryHeader + ",best_g_se,best_g_sce,best_g_su");
   const std::vector<std::vector<std::string>> h = test::text_rows(t.dir + "/history.csv");
   // The header, generations 0..5, then the hybrid's polls (at least one), numbered on.
   REQUIRE(h.size() >= 8);
   for (size_t r = 1; r < h.size(); ++r) CHECK(h[r][0] == std::to_string(r - 1));
-  const ControllerConfig& configured = base.controllers[1];
   for (size_t r = 1; r < h.size(); ++r) {
     INFO(r);
     REQUIRE(h[r].size() == 12);
-    CHECK(std::stod(h[r][4]) == configured.error.s1);
-    CHECK(std::stod(h[r][5]) == configured.error.s2);
-    CHECK(std::stod(h[r][6]) == configured.rate.s1);
-    CHECK(std::stod(h[r][7]) == configured.rate.s2);
+    for (size_t k = 4; k < 8; ++k) CHECK(h[r][k].empty());
   }
   // The last row's scaling genes are the tune's result.
   CHECK(std::stod(h.back()[9]) == out.best[0]);
   CHECK(std::stod(h.back()[10]) == out.best[1]);
   CHECK(std::stod(h.back()[11]) == out.best[2]);
-  // tuned.yaml carries the tuned scaling, the configured breakpoints, and reproduces the row.
+  // tuned.yaml carries the tuned scaling (S_config 2^g: the config gives Table 2's numbers),
+  // the configured breakpoints, and reproduces the row.
   const Config c = load_config_file(t.dir + "/tuned.yaml", {});
   CHECK(c.tuning.genes == GeneGroups{GeneGroup::Scaling});
   const ControllerConfig& k = c.controllers[1];
-  const Level1 l1 = level1(assemble(base), base.controllers[1]);
-  CHECK(k.scaling.se == l1.scaling.se * std::exp2(out.best[0]));
-  CHECK(k.scaling.sce == l1.scaling.sce * std::exp2(out.best[1]));
-  CHECK(k.scaling.su == l1.scaling.su * std::exp2(out.best[2]));
-  CHECK(k.error.s1 == base.controllers[1].error.s1);
-  CHECK(k.rate.s2 == base.controllers[1].rate.s2);
+  const ControllerConfig& configured = base.controllers[1];
+  REQUIRE(k.name == "fuzzy_pd_tuned");
+  CHECK(k.scaling.se == configured.scaling.se * std::exp2(out.best[0]));
+  CHECK(k.scaling.sce == configured.scaling.sce * std::exp2(out.best[1]));
+  CHECK(k.scaling.su == configured.scaling.su * std::exp2(out.best[2]));
+  CHECK(k.error.s1 == configured.error.s1);
+  CHECK(k.rate.s2 == configured.rate.s2);
   const ControllerRun again = test::run_on_nominal(c, k);
-  CHECK(again.result.metrics.max_e_xy == num(4, 1));
-  CHECK(again.result.metrics.max_abs_tau_all == num(4, 9));
+  CHECK(again.result.metrics.max_e_xy == num(5, 1));
+  CHECK(again.result.metrics.max_abs_tau_all == num(5, 9));
 }
 
 TEST_CASE("genes: both tunes seven genes, history.csv has a column for each", "[tuning][genes]") {

@@ -22,8 +22,11 @@ struct TuneSubject {
   /// The reference run: level 1's PD run, or the controller's own; its peak torque is the
   /// bound of `torque_bound: pd`, its objective f_ref.
   ControllerRun reference;
-  FuzzyScaling scaling;  ///< the scaling genes' reference (level 1's), g = 0
-  GeneLayout layout;     ///< tuning.genes for this controller (scaling: `scaling`)
+  /// S_ref: the scaling at g = 0, at which every candidate runs when `scaling` is not tuned
+  /// (level 1's, or the configured one: scaling_reference_level1).
+  FuzzyScaling scaling;
+  bool level1_reference = true;  ///< S_ref is level 1's scaling
+  GeneLayout layout;             ///< tuning.genes for this controller (scaling: `scaling`)
   /// The controller compared with the tuned one in every scenario: level 1's PD or itself.
   ControllerConfig baseline() const { return fuzzy ? l1.pd : controller; }
 };

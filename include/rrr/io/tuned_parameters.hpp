@@ -29,10 +29,20 @@ struct GainField {
 /// and the torque bound) rather than the controller's own untuned run.
 bool level1_tuned(ControllerType t);
 
+/// Whether a controller of this type has scaling factors the `scaling` genes tune: the fuzzy
+/// PD, an imported one and a gain-scheduled PID (its inputs' only: it has no S_u).
+bool has_scaling(ControllerType t);
+
+/// Whether S_ref of c's scaling genes (and the scaling its other genes are tuned at) is
+/// level 1's ("Round-4 decisions"): a level-1-tuned controller with `scaling: auto`, or whose
+/// genes include the breakpoints (the paper's tune); otherwise the configured scaling.
+bool scaling_reference_level1(const TuningConfig& t, const ControllerConfig& c);
+
 /// Whether tuning.controller may name a controller of this type (any closed-loop one).
 bool tunable_type(ControllerType t);
 
-/// The gains `gains` tunes on a controller of type t, in order: kp, ki, kd of a PID; kp and
+/// The gains `gains` tunes on a controller of type t, in order: kp, ki, kd of a PID and of a
+/// gain-scheduled PID (its base gains); kp and
 /// kd of a PD, a PD + gravity and computed torque; ki alone of a fuzzy PD or an imported one
 /// (their kp and kd feed level 1; tuned only when ki > 0, a fuzzy PD + I).
 std::vector<GainField> gain_fields(ControllerType t);
@@ -44,7 +54,8 @@ GeneGroups default_genes(ControllerType t);
 GeneGroups genes_of(const TuningConfig& t, const ControllerConfig& c);
 
 /// The fuzzy system that c's `mf`, `rules` and `weights` genes start from: a fuzzy PD's
-/// sets and rule table, an imported controller's file; null for any other controller.
+/// sets and rule table, an imported controller's or a gain-scheduled PID's file; null for any
+/// other controller.
 std::shared_ptr<const FisDescription> start_system(const ControllerConfig& c);
 
 /// The layout a tune of c under t searches: its groups (genes_of), the scaling reference

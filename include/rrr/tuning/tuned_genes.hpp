@@ -105,6 +105,9 @@ struct GeneLayout {
   std::shared_ptr<const FisDescription> system = nullptr;
   std::vector<MfGene> mf{};
   std::vector<RuleGene> rules{};
+  /// Whether the scaling genes include g_su: a fis_pid's torque is its PID's, it has no S_u
+  /// (model.md 5c), so its scaling genes are g_se and g_sce.
+  bool scales_output = true;
 
   bool tunes(GeneGroup g) const;
   bool tunes_breakpoints() const { return tunes(GeneGroup::Breakpoints); }
@@ -116,8 +119,8 @@ struct GeneLayout {
   size_t offset(GeneGroup g) const;
   size_t dimension() const;
   /// The genes' names, as history.csv's columns carry them after "best_": s1_error,
-  /// s2_error, s1_rate, s2_rate, g_se, g_sce, g_su, g_kp, ..., mf_in1_<set>_1, ...,
-  /// rule1, ..., w_rule1, ... (those of the layout).
+  /// s2_error, s1_rate, s2_rate, g_se, g_sce, g_su (not a fis_pid's), g_kp, ..., mf_in1_<set>_1,
+  /// ..., rule1, ..., w_rule1, ... (those of the layout).
   std::vector<std::string> names() const;
   /// x as a controller.
   Candidate decode(const ga::Genes& x) const;

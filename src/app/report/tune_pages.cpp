@@ -104,6 +104,14 @@ TuneFolder read_tune(const std::string& dir) {
   return f;
 }
 
+/// The untuned controller, which tuned.yaml keeps under its own name beside the tuned one
+/// (an older tune's may not: null).
+const ControllerConfig* kept_untuned(const TuneFolder& f) {
+  for (const ControllerConfig& c : f.config.controllers)
+    if (tuned_controller_name(c.name) == f.tuned.name) return &c;
+  return nullptr;
+}
+
 std::string history_json(const TuneFolder& f) {
   return "{\"table\":" + table_json(f.history) +
          ",\"objective\":" + json_string(enum_name(f.config.tuning.objective)) +
@@ -122,10 +130,14 @@ PageParts tune_page(const std::string& dir) {
   p.summary = table_json(f.summary);
   const int name = f.summary.column("controller");
   if (name < 0) throw ConfigError({dir + "/summary.csv: no column controller"});
+  // The rows before the tuned one are rebuilt from the untuned controller (without it, from
+  // the tuned one).
+  const ControllerConfig* kept = kept_untuned(f);
+  const ControllerConfig& source = kept ? *kept : f.tuned;
   // Level 1's scaling, as the tune derived it (its PD run: kp and kd are tuned.yaml's).
   const bool own_scaling = !level1_tuned(f.tuned.type) ||
                            genes_of(f.config.tuning, f.tuned) == GeneGroups{GeneGroup::Breakpoints};
-  const FuzzyScaling scaling = own_scaling ? f.tuned.scaling : level1(a, f.tuned, "report").scaling;
+  const FuzzyScaling scaling = own_scaling ? f.tuned.scaling : level1(a, source, "report").scaling;
   for (const auto& row : f.summary.rows) {
     const std::string& n = row[size_t(name)];
     const Scenario* s = scenario_of(a, n);
@@ -136,8 +148,14 @@ PageParts tune_page(const std::string& dir) {
         if (c.name == base) return c;
       throw ConfigError({dir + "/summary.csv: no controller '" + base + "' in tuned.yaml"});
     };
+    // The untuned row (a tune from the configured scaling): the kept controller at S_ref.
+    const FuzzyScaling s_ref =
+        scaling_reference_level1(f.config.tuning, source) ? scaling : source.scaling;
     const ControllerConfig k =
-        level1_tuned(f.tuned.type) ? tune_row_controller(f.tuned, scaling, base) : named();
+        !level1_tuned(f.tuned.type) ? named()
+        : kept && base == kept->name
+            ? fuzzy_pd_with(source, base, s_ref, source.error, source.rate)
+            : tune_row_controller(base == f.tuned.name ? f.tuned : source, scaling, base);
     p.runs.push_back(view_from_result(run_controller(a, k, s), s ? s->plant : a.nominal().plant));
   }
   p.simulated = true;
@@ -165,7 +183,13 @@ PageParts pareto_page(const std::string& dir) {
     const Assembly a = assemble(f.config);
     if (p.runs.empty()) {
       p.nominal = a.model();
-      p.runs.push_back(view_from_result(run_controller(a, level1_pd(f.tuned)), a.nominal().plant));
+      // The reference run: level 1's PD, or the untuned controller of one without level 1.
+      const ControllerConfig* kept = kept_untuned(f);
+      const ControllerConfig reference = level1_tuned(f.tuned.type)
+                                             ? level1_pd(kept ? *kept : f.tuned)
+                                         : kept ? *kept
+                                                : f.tuned;
+      p.runs.push_back(view_from_result(run_controller(a, reference), a.nominal().plant));
       // The tune's comparison rows beside the front (summary.csv's rows but the tuned one):
       // the PD and the uniform and Table 3's fuzzy PD of the paper's controller, level 1's
       // PD and the file's system at its scaling (`<name>_level1`) of an imported one, the
@@ -193,7 +217,8 @@ PageParts pareto_page(const std::string& dir) {
         bound_column < 0 ? NAN : std::strtod(front.rows[k][size_t(bound_column)].c_str(), nullptr);
     if (std::isfinite(bound) && bound > 0.0)
       p.bounds.push_back(bound_json("bound of " + name, bound, name));
-    points += std::string(points.size() > 1 ? "," : "") + controller_json(tuned);
+    points += std::string(points.size() > 1 ? "," : "") +
+              (has_scaling(f.tuned.type) ? controller_json(tuned) : std::string("null"));
   }
   p.simulated = true;
   p.extra = ",\"pareto\":{\"table\":" + table_json(front) + ",\"references\":[" + references + "]" +

@@ -16,7 +16,7 @@ constexpr int kDefaultFllResolution = 100;
 }  // namespace
 
 std::string tuned_system_name(const ControllerConfig& c) {
-  return c.type == ControllerType::Fis && is_fll_path(c.file) ? "tuned.fll" : "tuned.fis";
+  return c.type != ControllerType::FuzzyPd && is_fll_path(c.file) ? "tuned.fll" : "tuned.fis";
 }
 
 void write_tuned(const std::string& dir, const Config& config, const ga::Problem& space,
@@ -42,10 +42,10 @@ void write_tuned(const std::string& dir, const Config& config, const ga::Problem
                               : fis_text(d));
       candidate.file = file;
     }
-    if (level1_tuned(own.type))
-      tuned.controllers[k] = candidate;
-    else
-      tuned.controllers.insert(tuned.controllers.begin() + long(k) + 1, candidate);
+    // The untuned controller stays under its own name after the tuned one (which stays the
+    // first of its kind, `fis export`'s default): its rows (the untuned, `<name>_level1`) are
+    // rebuilt from it, not from the tuned system.
+    tuned.controllers.insert(tuned.controllers.begin() + long(k), candidate);
     break;
   }
   tuned.tuning.controller = name;
