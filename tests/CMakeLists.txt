@@ -18,10 +18,13 @@ add_executable(rrr-tests
                app/test_tune_checkpoint_values.cpp
                app/test_tune_faults.cpp
                app/test_tune_fis_genes.cpp
+               app/test_tune_fis_pid.cpp
                app/test_tune_gains_by_type.cpp
                app/test_tune_infeasible.cpp
                app/test_tune_pareto.cpp
+               app/test_tune_pareto_genes.cpp
                app/test_tune_problem.cpp
+               app/test_tune_reference.cpp
                cli/test_checks.cpp
                cli/test_cli.cpp
                cli/test_cli_config.cpp
@@ -91,6 +94,7 @@ add_executable(rrr-tests
                tuning/test_ga_operators.cpp
                tuning/test_gene_groups.cpp
                tuning/test_level1.cpp
+               tuning/test_mf_gene_names.cpp
                tuning/test_pattern_search.cpp
                tuning/test_tuned_genes.cpp
                tuning/test_tuned_genes_pareto.cpp)

@@ -14,6 +14,7 @@
 #include "rrr/io/csv.hpp"
 #include "rrr/io/output_folder.hpp"
 #include "rrr/io/results.hpp"
+#include "rrr/io/tuned_parameters.hpp"
 #include "rrr/tuning/breakpoint_problem.hpp"
 
 namespace rrr {
@@ -31,10 +32,9 @@ constexpr double kTightEndSearchBound = 1e-3;
 
 struct Point {
   double bound, objective, max_e_xy, max_abs_tau;
-  /// The tuned controller's breakpoints (S1_error, S2_error, S1_rate, S2_rate; empty for an
-  /// imported controller, whose sets are its file's) and scaling (se, sce, su): pareto.csv's
-  /// columns under every tuning.genes.
-  std::vector<double> x;
+  /// The point's genes (GeneLayout: the breakpoints first when tuned) and the tuned
+  /// controller's scaling (se, sce, su): pareto.csv's columns.
+  ga::Genes x;
   FuzzyScaling scaling;
   /// Over every scenario (the nominal one and tuning.scenarios): the largest peak torque, and
   /// whether every run completed and met every constraint but the torque bound; level 2's
@@ -47,8 +47,8 @@ struct Point {
   bool feasible() const { return feasible_under(bound); }
 };
 
-/// The point as its tuned.yaml reproduces it.
-Point reproduce(double bound, const std::string& tuned_yaml) {
+/// The point of genes x as its tuned.yaml reproduces it.
+Point reproduce(double bound, const std::string& tuned_yaml, const ga::Genes& x) {
   const Config tuned = load_config_file(tuned_yaml, {});
   const ControllerConfig& cc = tuning_controller(tuned);
   const Assembly a = assemble(tuned);
@@ -56,9 +56,8 @@ Point reproduce(double bound, const std::string& tuned_yaml) {
   const RunMetrics& m = nominal.metrics;
   Point p{bound,      objective_value(tuned.tuning.objective, m),
           m.max_e_xy, m.max_abs_tau_all,
-          {},         cc.scaling,
+          x,          cc.scaling,
           0.0,        true};
-  if (cc.type != ControllerType::Fis) p.x = {cc.error.s1, cc.error.s2, cc.rate.s1, cc.rate.s2};
   const double tv_bound = tuned.tuning.torque_variation_bound;  // 0: no such constraint
   auto count = [&](const SimulationResult& r) {
     p.worst_tau = std::max(p.worst_tau, r.metrics.max_abs_tau_all);
@@ -74,12 +73,19 @@ Point reproduce(double bound, const std::string& tuned_yaml) {
 /// pareto.csv. An infeasible point is not on the front: it is marked dominated and dominates
 /// no other point. A point holding the same result as an earlier row (a short front's searches
 /// can end on one optimum, or a point adopts another's) says so in `same_as`, that row's index
-/// (-1: none). The breakpoint cells are empty for an imported controller; se, sce, su (the
-/// tuned scaling, level 1's where tuning.genes is breakpoints) follow the other columns.
-std::string pareto_csv(const std::vector<Point>& front) {
+/// (-1: none). The breakpoint cells are empty when the breakpoints are not tuned; se, sce, su
+/// (the tuned controller's scaling, S_ref where tuning.genes does not tune it; empty for a
+/// controller without one) follow the other columns, then a best_<gene> column per other gene
+/// (model.md "Round-4 decisions").
+std::string pareto_csv(const std::vector<Point>& front, const GeneLayout& layout,
+                       bool has_scaling) {
+  const std::vector<std::string> names = layout.names();
+  const size_t breakpoints = layout.count(GeneGroup::Breakpoints);  // 4 or 0, the first genes
   std::string csv =
       "torque_bound,objective,max_e_xy,max_abs_tau,s1_error,s2_error,s1_rate,s2_rate,dominated,"
-      "feasible,same_as,se,sce,su\n";
+      "feasible,same_as,se,sce,su";
+  for (size_t k = breakpoints; k < names.size(); ++k) csv += ",best_" + names[k];
+  csv += "\n";
   auto same = [](const Point& a, const Point& b) {
     return a.x == b.x && a.scaling.se == b.scaling.se && a.scaling.sce == b.scaling.sce &&
            a.scaling.su == b.scaling.su;
@@ -96,10 +102,12 @@ std::string pareto_csv(const std::vector<Point>& front) {
                    (q.objective < p.objective || q.max_abs_tau < p.max_abs_tau));
     csv += format_number(p.bound) + "," + format_number(p.objective) + "," +
            format_number(p.max_e_xy) + "," + format_number(p.max_abs_tau);
-    for (size_t j = 0; j < 4; ++j) csv += "," + (j < p.x.size() ? format_number(p.x[j]) : "");
+    for (size_t j = 0; j < 4; ++j) csv += "," + (j < breakpoints ? format_number(p.x[j]) : "");
     csv += std::string(",") + (dominated ? "1" : "0") + "," + (p.feasible() ? "1" : "0") + "," +
            same_as;
-    for (double v : {p.scaling.se, p.scaling.sce, p.scaling.su}) csv += "," + format_number(v);
+    for (double v : {p.scaling.se, p.scaling.sce, p.scaling.su})
+      csv += "," + (has_scaling ? format_number(v) : "");
+    for (size_t j = breakpoints; j < p.x.size(); ++j) csv += "," + format_number(p.x[j]);
     csv += "\n";
   }
   return csv;
@@ -147,23 +155,23 @@ void adopt_best_results(std::vector<Point>& front, const std::string& dir) {
 
 TuneOutcome tune_pareto(const Config& config, const TuneOptions& opt, int points) {
   const auto start = std::chrono::steady_clock::now();
-  // The front's range starts at level 1's uniform fuzzy PD: a controller without level 1 (a
-  // PD's gains) has none yet.
-  if (!level1_tuned(tuning_controller(config).type))
-    throw ConfigError({"--pareto: tuning.controller '" + config.tuning.controller +
-                       "' has no level 1 (the front's range starts at its uniform fuzzy PD): "
-                       "tune it without --pareto"});
   // The output folder before level 1's simulation, so that a bad -o fails at once.
   OutputFolder folder;
   if (opt.resume && is_first_rank()) check_resumable(opt.dir);  // nothing to resume: refused
   if (is_first_rank())
     folder = prepare_output_dir(opt.dir, "pareto", opt.resume, {}, input_files(config, opt.inputs));
-  // Level 1 once for the whole front: the torque bound does not enter it.
+  // Level 1 once for the whole front: the torque bound does not enter it. A controller
+  // without level 1 (a PD's gains) has its own untuned run as the reference instead (each
+  // point's tune runs it again: one simulation).
   const ControllerConfig& fuzzy = tuning_controller(config);
+  const bool has_level1 = level1_tuned(fuzzy.type);
   const Assembly a = assemble(config);
-  const auto l1 = std::make_shared<const Level1>(level1(a, fuzzy));
-  const double pd_peak = l1->pd_run.result.metrics.max_abs_tau_all;
+  const auto l1 = has_level1 ? std::make_shared<const Level1>(level1(a, fuzzy)) : nullptr;
+  const double pd_peak = (has_level1 ? l1->pd_run : run_controller(a, fuzzy, nullptr, false))
+                             .result.metrics.max_abs_tau_all;
   const double hi = kParetoBeyondPd * pd_peak;
+  // The columns' genes (their names do not depend on the scaling reference).
+  const GeneLayout layout = gene_layout(config.tuning, fuzzy, fuzzy.scaling);
   TuneOptions each = opt;
   // A caller's own cache (a test reads every evaluation of the front from it).
   if (!each.shared) each.shared = std::make_shared<SharedEvaluations>();
@@ -237,21 +245,26 @@ TuneOutcome tune_pareto(const Config& config, const TuneOptions& opt, int points
     next_point_from_rank0(false, top);
     return finish();
   }
-  front.back() = reproduce(hi, opt.dir + "/pareto/" + std::to_string(points - 1) + "/tuned.yaml");
-  // model.md's reference: the uniform fuzzy PD at level 1's scaling; an imported controller
-  // has no uniform form: itself at level 1's scaling.
-  const bool imported = fuzzy.type == ControllerType::Fis;
-  const ControllerConfig uniform = fuzzy_pd_with(fuzzy, "fuzzy_pd_uniform", l1->scaling,
-                                                 imported ? fuzzy.error : kUniformBreakpoints,
-                                                 imported ? fuzzy.rate : kUniformBreakpoints);
-  const double uniform_peak =
-      run_controller(a, uniform, nullptr, false).result.metrics.max_abs_tau_all;
+  front.back() = reproduce(hi, opt.dir + "/pareto/" + std::to_string(points - 1) + "/tuned.yaml",
+                           loosest.best);
   const double tau_star = front.back().max_abs_tau;
+  // model.md's reference: the uniform fuzzy PD at level 1's scaling; an imported controller
+  // has no uniform form: itself at level 1's scaling. A controller without level 1 has no
+  // linear-like FLC: its range is the payoff table's below (or tau* alone when its loosest
+  // search met no candidate within every other constraint).
+  double uniform_peak = tau_star;
+  if (has_level1) {
+    const bool imported = fuzzy.type == ControllerType::Fis;
+    const ControllerConfig uniform = fuzzy_pd_with(fuzzy, "fuzzy_pd_uniform", l1->scaling,
+                                                   imported ? fuzzy.error : kUniformBreakpoints,
+                                                   imported ? fuzzy.rate : kUniformBreakpoints);
+    uniform_peak = run_controller(a, uniform, nullptr, false).result.metrics.max_abs_tau_all;
+  }
   // model.md's range, from the uniform fuzzy PD's peak up; or, where no bound in it binds
   // (tau* below it: every point would be the loosest one), the epsilon-constraint method's
   // range from the payoff table: from the least peak torque the loosest search met up to
   // tau*, the loosest point standing for every bound from tau* on.
-  const bool binds = tau_star >= uniform_peak || loosest.least_torque_x.empty();
+  const bool binds = (has_level1 && tau_star >= uniform_peak) || loosest.least_torque_x.empty();
   double lo = binds ? uniform_peak : loosest.least_torque * (1.0 + kLeastTorqueMargin);
   // The tight end (below model.md's range): point 0 is solved last, as a search for the least
   // peak torque (tune's least_torque_result), warm-started from point 1's result and the
@@ -279,19 +292,22 @@ TuneOutcome tune_pareto(const Config& config, const TuneOptions& opt, int points
       return finish();
     }
     if (least_torque_search) lo = bound = o.torque_bound;
-    front[size_t(k)] = reproduce(bound, opt.dir + "/pareto/" + std::to_string(k) + "/tuned.yaml");
+    front[size_t(k)] =
+        reproduce(bound, opt.dir + "/pareto/" + std::to_string(k) + "/tuned.yaml", o.best);
   }
   next_point_from_rank0(false, top);
   adopt_best_results(front, opt.dir);
   for (int k = 0; k < points; ++k)
     if (!front[size_t(k)].feasible()) total.infeasible_points.push_back(k);
   total.infeasible = !total.infeasible_points.empty();
-  const std::string csv = pareto_csv(front);
+  const std::string csv = pareto_csv(front, layout, has_scaling(fuzzy.type));
   write_file_atomically(opt.dir + "/pareto.csv", csv);
   char buf[300];
   std::snprintf(buf, sizeof buf, "pareto: %d points, torque bounds %.6g .. %.6g N m%s\n", points,
                 points > 1 ? lo : hi, hi,
-                binds ? "" : " (below the uniform fuzzy PD's peak: the bound binds there)");
+                binds        ? ""
+                : has_level1 ? " (below the uniform fuzzy PD's peak: the bound binds there)"
+                             : " (from the least peak torque its searches met)");
   total.table = buf + csv;
   return finish();
 }

@@ -32,8 +32,9 @@ std::string dir(const std::string& name) {
 
 TEST_CASE("tune --pareto under every tuning.genes: each row's tuned.yaml reproduces it",
           "[tuning][genes][pareto][cli]") {
-  // scaling, both, and an imported controller's scaling (its breakpoint cells empty): each
-  // row's se, sce, su and figures are its tuned.yaml's run.
+  // scaling, both, and an imported controller's scaling: each row's se, sce, su and figures
+  // are its tuned.yaml's run; the breakpoint cells empty unless the breakpoints are tuned
+  // (both), a best_<gene> column per scaling gene at the end (model.md "Round-4 decisions").
   const std::string d = dir("pareto-genes");
   fs::create_directories(d);
   fs::copy_file(std::string(RRR_SOURCE_DIR) + "/configs/my_flc.fis", d + "/my_flc.fis",
@@ -59,9 +60,11 @@ TEST_CASE("tune --pareto under every tuning.genes: each row's tuned.yaml reprodu
     REQUIRE((o.status == 0 || o.status == 1));  // 1: a point infeasible, named
     const std::vector<std::vector<std::string>> rows = test::text_rows(out + "/pareto.csv");
     REQUIRE(rows.size() == 4);
-    REQUIRE(rows[0].size() == 14);
+    REQUIRE(rows[0].size() == 17);
     CHECK(rows[0][11] == "se");
     CHECK(rows[0][13] == "su");
+    CHECK(rows[0][14] == "best_g_se");
+    CHECK(rows[0][16] == "best_g_su");
     for (size_t k = 1; k < rows.size(); ++k) {
       const Config t =
           load_config_file(out + "/pareto/" + std::to_string(k - 1) + "/tuned.yaml", {});
@@ -69,7 +72,7 @@ TEST_CASE("tune --pareto under every tuning.genes: each row's tuned.yaml reprodu
       CHECK(std::stod(rows[k][11]) == tuned.scaling.se);
       CHECK(std::stod(rows[k][12]) == tuned.scaling.sce);
       CHECK(std::stod(rows[k][13]) == tuned.scaling.su);
-      CHECK(rows[k][4].empty() == (c.what == "fis"));
+      CHECK(rows[k][4].empty() == (c.what != "both"));
       const ControllerRun again = test::run_on_nominal(t, tuned);
       CHECK(again.result.metrics.max_e_xy == std::stod(rows[k][2]));
       CHECK(again.result.metrics.max_abs_tau_all == std::stod(rows[k][3]));
