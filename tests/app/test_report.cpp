@@ -252,11 +252,12 @@ TEST_CASE("report: a scaling tune's rows are re-simulated as the tune ran them",
 TEST_CASE("report: an mf tune's paper rows are fuzzy PDs again, not the tuned system",
           "[report][genes]") {
   // A tune of the fuzzy PD's sets writes the tuned controller as a fis on tuned.fis; the
-  // uniform and the paper's rows are still the built-in fuzzy PD with their breakpoints.
+  // uniform and the paper's rows are still the built-in fuzzy PD with their breakpoints. At
+  // level 1's scaling (auto): at the configured 10, 1, 2 this fast circle meets a singularity.
   const std::string dir = tmp("mf-tune");
   REQUIRE(rrr_sim("tune -q --set trajectory.duration=1.0 --set simulation.output_dt=2e-3 "
                   "--set tuning.genes=mf --set 'tuning.mf=[error.*]' --population 4 "
-                  "--generations 1 -o " +
+                  "--set controllers.1.scaling=auto --generations 1 -o " +
                   dir)
               .status == 0);
   check_rows_as_tuned(dir);

@@ -172,8 +172,11 @@ TEST_CASE("A tune of the scaling is never worse than the configured controller, 
           "[tuning][genes]") {
   TuneOptions t;
   t.dir = dir("scaling");
-  // Over 1 s: at 0.6 s level 1's controller meets a singularity (an infeasible start).
-  const Config base = short_case("scaling", 2, "1.0");
+  // Over 1 s: at 0.6 s level 1's controller meets a singularity (an infeasible start), and so
+  // does Table 2's 10, 1, 2 over 1 s: a configured scaling near level 1's (se 3.65, sce 0.365,
+  // su 5.48 here), the start.
+  Config base = short_case("scaling", 2, "1.0");
+  base.controllers[1].scaling = {4.0, 0.4, 5.0};
   const TuneOutcome out = tune(base, t);
   REQUIRE(out.best.size() == 3);
   const std::vector<std::vector<std::string>> rows = test::text_rows(t.dir + "/summary.csv");
