@@ -19,7 +19,8 @@ controllers:
     kd: 1.0
     inference: {centroid: matlab, samples: 101}
 # `rrr-sim tune configs/my_flc.yaml` tunes my_flc's scaling (its sets are the file's own:
-# only the scaling is tunable), the three factors from a quarter to four times level 1's.
+# only the scaling is tunable), the three factors from a quarter to four times the configured
+# ones above (the tune's S_ref: level 1's under `scaling: auto`).
 tuning:
   controller: my_flc
   genes: scaling
