@@ -138,6 +138,9 @@ PageParts tune_page(const std::string& dir) {
   const bool own_scaling = !level1_tuned(f.tuned.type) ||
                            genes_of(f.config.tuning, f.tuned) == GeneGroups{GeneGroup::Breakpoints};
   const FuzzyScaling scaling = own_scaling ? f.tuned.scaling : level1(a, source, "report").scaling;
+  // The untuned row (where the tune starts from it): the kept controller at S_ref.
+  const FuzzyScaling s_ref =
+      scaling_reference_level1(f.config.tuning, source) ? scaling : source.scaling;
   for (const auto& row : f.summary.rows) {
     const std::string& n = row[size_t(name)];
     const Scenario* s = scenario_of(a, n);
@@ -148,9 +151,6 @@ PageParts tune_page(const std::string& dir) {
         if (c.name == base) return c;
       throw ConfigError({dir + "/summary.csv: no controller '" + base + "' in tuned.yaml"});
     };
-    // The untuned row (a tune from the configured scaling): the kept controller at S_ref.
-    const FuzzyScaling s_ref =
-        scaling_reference_level1(f.config.tuning, source) ? scaling : source.scaling;
     const ControllerConfig k =
         !level1_tuned(f.tuned.type) ? named()
         : kept && base == kept->name
