@@ -19,8 +19,9 @@ controllers:
     kd: 1.0
     inference: {centroid: matlab, samples: 101}
 # `rrr-sim tune configs/my_flc.yaml` tunes my_flc's scaling, the three factors from a quarter
-# to four times level 1's; `--set tuning.genes=[scaling,mf]` tunes its sets too, `rules` and
-# `weights` its rule table (docs/tuning.md).
+# to four times the configured ones above (the tune's S_ref: level 1's under `scaling: auto`);
+# `--set tuning.genes=[scaling,mf]` tunes its sets too, `rules` and `weights` its rule table
+# (docs/tuning.md).
 tuning:
   controller: my_flc
   genes: scaling
