@@ -18,6 +18,7 @@ add_executable(rrr-tests
                app/test_tune_checkpoint_values.cpp
                app/test_tune_faults.cpp
                app/test_tune_fis_genes.cpp
+               app/test_tune_rules_start.cpp
                app/test_tune_gains_by_type.cpp
                app/test_tune_infeasible.cpp
                app/test_tune_pareto.cpp
@@ -172,6 +173,13 @@ foreach(peer fuzzylite octave debian)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/peers/fis_peers.py $<TARGET_FILE:rrr-sim>
                    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/peers-${peer} ${peer})
   set_tests_properties(peers.fis.${peer} PROPERTIES SKIP_RETURN_CODE 77)
+endforeach()
+# A tuned system (tuned.fis, tuned.fll) read by the peers with tuned.yaml's surface.
+foreach(peer fuzzylite octave)
+  add_test(NAME peers.tuned.${peer}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/peers/tuned_peers.py $<TARGET_FILE:rrr-sim>
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/peers-tuned-${peer} ${peer})
+  set_tests_properties(peers.tuned.${peer} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
 add_test(NAME docs.commands
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/commands_test.py $<TARGET_FILE:rrr-sim>

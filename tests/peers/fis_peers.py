@@ -30,6 +30,11 @@ import shutil
 import subprocess
 import sys
 
+# The shared helpers beside this script, read without leaving a __pycache__ in the sources.
+sys.dont_write_bytecode = True
+from peer_tools import (TOL_FUZZYLITE, TOL_OCTAVE, compare, compare_outputs, failures,
+                        fis_eval_grid, fresh, fuzzylite_grid, missing)
+
 rrr_sim, source, scratch, peer = sys.argv[1:5]
 rrr_sim, source, scratch = (os.path.abspath(a) for a in (rrr_sim, source, scratch))
 DATA = os.path.join(source, "tests", "data", "fis")
@@ -37,32 +42,9 @@ EXAMPLES = "/usr/share/doc/fuzzylite/examples"
 GRID = 17
 # Octave's evalfis takes about 1 ms a point (a second or more a file under load): fewer points.
 GRID_OCTAVE = 9
-# fuzzylite drops rule activations below its macheps 1e-6 and writes 15 decimals; the .fld
-# files hold 9 decimals.
-TOL_FUZZYLITE = 1e-5
-# Octave computes the same sums in another order: rounding only.
-TOL_OCTAVE = 1e-9
 # Refusals the documentation names, by the message rrr-sim gives.
 DOCUMENTED_REFUSALS = ["hedge '", "in a consequent", "unknown term class", "lock-previous: true",
                        "aggregation: unsupported"]
-
-failures = []
-
-
-def missing(what):
-    msg = f"peer missing: {what}"
-    if os.environ.get("CI") == "true":
-        print(msg + " (CI=true: a missing peer fails)")
-        sys.exit(1)
-    print(msg + ": skipped")
-    sys.exit(77)
-
-
-def fresh(path):
-    if os.path.isdir(path):
-        shutil.rmtree(path)
-    os.makedirs(path)
-    return path
 
 
 def variants():
@@ -103,17 +85,7 @@ def rrr_eval(work, fis, grid, centroid=None, samples=None, output=None):
     """{(i, j): u} of `rrr-sim fis eval`, or the error line when it refuses. Without a
     centroid and samples: the controller's own (the file's tool's by default)."""
     cfg = config(os.path.join(work, "c.yaml"), fis, output)
-    out = os.path.join(work, "surface.csv")
-    if os.path.exists(out):
-        os.remove(out)
-    rule = [] if centroid is None else ["--centroid", centroid]
-    points = [] if samples is None else ["--samples", str(samples)]
-    r = subprocess.run([rrr_sim, "fis", "eval", cfg, "--grid", str(grid)] + rule + points +
-                       ["-o", out], capture_output=True, text=True)
-    if r.returncode != 0:
-        return r.stderr.strip()
-    rows = [l.split(",") for l in open(out).read().split("\n")[1:] if l]
-    return [tuple(float(v) for v in row) for row in rows]
+    return fis_eval_grid(rrr_sim, cfg, os.path.join(work, "surface.csv"), grid, centroid, samples)
 
 
 def rrr_points(work, fis, names, points, centroid=None, samples=None, output=None):
@@ -137,61 +109,8 @@ def rrr_points(work, fis, names, points, centroid=None, samples=None, output=Non
     return [tuple(float(v) for v in row[len(names):]) for row in rows]
 
 
-def comparable(label, ours, reference):
-    """Whether rrr-sim gave rows (not a refusal), as many as the peer; else a failure."""
-    if isinstance(ours, str):
-        failures.append(f"{label}: rrr-sim refused: {ours}")
-        return False
-    if len(ours) != len(reference):
-        failures.append(f"{label}: {len(ours)} points, the peer {len(reference)}")
-        return False
-    return True
-
-
-def compare_outputs(label, ours, reference, tol, outputs):
-    """Each of `outputs` (column indices of both) of rrr-sim's rows against the peer's."""
-    if not comparable(label, ours, reference):
-        return
-    worst = 0.0
-    for k, (mine, theirs) in enumerate(zip(ours, reference)):
-        for o in outputs:
-            if theirs[o] != theirs[o]:  # the peer's nan: nothing fires there
-                continue
-            worst = max(worst, abs(mine[o] - theirs[o]))
-            if not abs(mine[o] - theirs[o]) <= tol:
-                failures.append(f"{label}: point {k} output {o}: rrr-sim {mine[o]}, the peer {theirs[o]}")
-                return
-    print(f"ok {label}: {len(ours)} points, {len(outputs)} outputs, max |difference| {worst:.3g}")
-
-
 # The one- and three-input test files (several outputs in the second).
 INPUT_COUNTS = [("one_input.fis", ["e"], 1), ("three_inputs.fis", ["e", "de", "z"], 2)]
-
-
-def compare(label, ours, reference, tol):
-    if not comparable(label, ours, reference):
-        return
-    worst = 0.0
-    for (e, de, u), (re_, rde, ru) in zip(ours, reference):
-        if abs(e - re_) > 1e-6 * max(1.0, abs(e)) or abs(de - rde) > 1e-6 * max(1.0, abs(de)):
-            failures.append(f"{label}: point ({e}, {de}) vs the peer's ({re_}, {rde})")
-            return
-        worst = max(worst, abs(u - ru))
-        if not abs(u - ru) <= tol:
-            failures.append(f"{label}: at ({e}, {de}) rrr-sim {u}, the peer {ru}")
-            return
-    print(f"ok {label}: {len(ours)} points, max |difference| {worst:.3g}")
-
-
-def fuzzylite_grid(fis, grid, output_index=0, fmt="fis"):
-    r = subprocess.run(["fuzzylite", "-i", fis, "-if", fmt, "-of", "fld", "-values", str(grid),
-                        "-scope", "EachVariable", "-decimals", "15", "-dheader", "false"],
-                       capture_output=True, text=True, timeout=60)
-    if r.returncode != 0:
-        raise RuntimeError(f"fuzzylite failed on {fis}: {r.stderr.strip()}")
-    rows = [[float(v) for v in l.split()] for l in r.stdout.split("\n") if l.strip()]
-    # fuzzylite's rows vary the first input slowest, as rrr-sim's do.
-    return [(row[0], row[1], row[2 + output_index]) for row in rows]
 
 
 def run_fuzzylite():
