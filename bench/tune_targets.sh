@@ -29,13 +29,13 @@ echo "load before: $(uptime)"
 start=$(date +%s%N)
 # GNU time's user and system seconds when it is there, else the shell's.
 if [[ -x /usr/bin/time ]]; then
-  /usr/bin/time -f "cpu %U user %S system" "$sim" tune "$config" "${set[@]}" --threads 2 -q -o "$out" || true
+  /usr/bin/time -f "cpu %U user %S system" "$sim" tune "$config" "${set[@]}" --threads 2 -o "$out" || true
 else
-  time "$sim" tune "$config" "${set[@]}" --threads 2 -q -o "$out" || true
+  time "$sim" tune "$config" "${set[@]}" --threads 2 -o "$out" || true
 fi
 wall=$(python3 -c "print(($(date +%s%N) - $start) / 1e9)")
 echo "load after: $(uptime)"
-echo "wall ${wall} s: $sim tune $config ${set[*]} --threads 2 -q -o $out"
+echo "wall ${wall} s: $sim tune $config ${set[*]} --threads 2 -o $out"
 tail -n 1 "$out/history.csv" | cut -d, -f1,2 | sed 's/^/last history row: generation,evaluations = /'
 "$sim" run "$config" -q -o "$out/run" >/dev/null
 python3 - "$target" "$out" "$wall" <<'PY'
