@@ -210,7 +210,7 @@ add_library(rrr_app src/app/assembly.cpp src/app/run_controller.cpp src/app/leve
                     src/app/tune/tuned_files.cpp
                     src/app/fis_picture.cpp src/app/report.cpp src/app/report/view_run.cpp
                     src/app/report/run_page.cpp src/app/report/tune_pages.cpp
-                    src/app/report/controller_notes.cpp
+                    src/app/report/controller_notes.cpp src/app/report/tune_start.cpp
                     src/app/tune_subject.cpp)
 target_link_libraries(rrr_app PUBLIC rrr_io)
 

@@ -42,7 +42,8 @@
       "; below, the generation's mean" + (meanName === "mean_fitness" ? " (history.csv's mean_fitness)" : " over its feasible candidates") +
       ", each on its own axis, in " + sc.unit + (logy ? "; " + (logBest && logMean ? "both" : logBest ? "the best's" : "the mean's") + " on a log axis (its values span more than a factor 30)" : "") + ". Constraint handling: " + H.constraint_handling +
       (feas ? "; feasible fraction of the last generation " + fmt(feas[feas.length - 1], 3) : "") + ".";
-    if (D.tune.fis) drawFis(D.tune.fis);  // null: a tuned controller without a fuzzy system
+    // null: a tuned controller without a fuzzy system; its start (null: none to draw) beside it
+    if (D.tune.fis) { drawFis(D.tune.fis, D.tune.start, D.tune.start_note); drawRules(D.tune.rules, D.tune.start, D.tune.fis.picture.inputs.map(function (v) { return v.name; })); }
     comparison(H.objective, sc);
   }
   // The summary's rows side by side with the PD: the objective and the peak torque, and the
@@ -74,7 +75,7 @@
     const a = Math.min(1, Math.abs(2 * (u - (lo + hi) / 2) / ((hi - lo) || 1))), w = Math.round(255 * (1 - a));
     return u >= (lo + hi) / 2 ? "rgb(255," + w + "," + w + ")" : "rgb(" + w + "," + w + ",255)";
   }
-  function drawFis(F) {
+  function drawFis(F, start, startNote) {
     const P = F.picture, G = P.surface, n = G.n, S = 300, m = 46;
     const inX = P.inputs[0], inY = P.inputs[1] || P.inputs[0], out = P.outputs[0];
     const box = document.getElementById("surface_plot");
@@ -97,22 +98,71 @@
     const mbox = document.getElementById("membership_plot");
     // Each variable with sets over its range (a Sugeno output's values are none): its sets,
     // each named at its peak; a fuzzy PD's inputs with their breakpoints +/-S1, +/-S2.
+    // The start system's sets (the same variables, in the same order) faint and dashed
+    // beneath the tuned ones.
+    const startVariables = start ? start.picture.inputs.concat(start.picture.outputs) : [];
     P.inputs.concat(P.outputs).forEach(function (v, w) {
       const sets = v.sets.filter(function (s) { return s.mu; });
       if (!sets.length) return;
+      const sv = startVariables[w];
+      const before = sv ? sv.sets.filter(function (s) { return s.mu; }).map(function (s) {
+        return { x: sv.x, y: s.mu, colour: "#aaa", dash: "4 3", width: 1, class: "start_set" };
+      }) : [];
       const marks = bp && w < 2 ? [{ x: bp[2 * w], label: "S1" }, { x: bp[2 * w + 1], label: "S2" }, { x: -bp[2 * w] }, { x: -bp[2 * w + 1] }] : [];
       const kinds = Array.from(new Set(sets.map(function (s) { return s.type; }))).join(", ");
       const svgM = xyPlot(mbox, {
         width: 460, height: 170, x0: v.range[0], x1: v.range[1], y0: 0, y1: 1.16, ylabel: "membership",
         xlabel: v.name + " (" + (w < P.inputs.length ? "input" : "output") + ", " + sets.length + " " + kinds + (bp && w < 2 ? "; breakpoints S1 = " + fmt(bp[2 * w], 4) + ", S2 = " + fmt(bp[2 * w + 1], 4) : "") + ")",
         vlines: marks,
-        series: sets.map(function (s, k) { return { x: v.x, y: s.mu, colour: PALETTE[k % PALETTE.length], peak: s.name, class: "set", type: s.type }; })
+        series: before.concat(sets.map(function (s, k) { return { x: v.x, y: s.mu, colour: PALETTE[k % PALETTE.length], peak: s.name, class: "set", type: s.type }; }))
       });
       svgM.setAttribute("data-variable", v.name);
       label(svgM, F.controller + ": the sets of " + v.name, sets.map(function (s) { return s.name + " " + s.type + " [" + s.params.map(function (q) { return fmt(q, 4); }).join(" ") + "]"; }).join("; ") + ".");
     });
+    document.getElementById("membership_note").textContent = start
+      ? "Solid: " + F.controller + "'s sets; dashed grey: the sets it was tuned from (" + start.controller + ", the tune's start)."
+      : "The sets of " + F.controller + (startNote ? "; the start is not drawn: " + startNote : "") + ".";
     const note = document.createElement("p"); note.className = "note";
     note.textContent = F.controller + " (" + F.type + ", " + P.kind + ", " + P.rules + " rules): scaling S_e = " + fmt(F.scaling[0], 5) + " 1/rad, S_ce = " + fmt(F.scaling[1], 5) + " s/rad, S_u = " + fmt(F.scaling[2], 5) + " N m.";
     box.appendChild(note);
   }
-
+  // The tuned rules: a table of the first two inputs' sets when the rules are such a grid
+  // (the paper's 7 x 7), else one row per rule; each cell the first output's set. A rule whose
+  // consequent or weight is not the start's is marked (class changed, the start's in its title).
+  function drawRules(R, start, names) {
+    const t = document.getElementById("rule_table"), note = document.getElementById("rules_note");
+    if (!R) return;
+    const S = start ? start.rules : null, out = R.outputs[0] || [];
+    const said = function (r) { return r.c[0] < 0 ? "-" : out[r.c[0]] + (r.w !== 1 ? " (" + fmt(r.w, 3) + ")" : ""); };
+    let changed = 0;
+    const cell = function (td, k) {
+      const r = R.rules[k], s = S && S.rules[k];
+      td.textContent = said(r);
+      if (s && (s.c[0] !== r.c[0] || s.w !== r.w)) { td.className = "changed"; td.title = "start: " + said(s); changed++; }
+    };
+    const add = function (parent, tag, textContent, cls) { const e = document.createElement(tag); e.textContent = textContent; if (cls) e.className = cls; parent.appendChild(e); return e; };
+    const n1 = R.inputs[0].length, n2 = R.inputs.length > 1 ? R.inputs[1].length : 0;
+    const at = {};
+    R.rules.forEach(function (r, k) { if (n2 && r.a[0] > 0 && r.a[1] > 0 && r.a.length === 2) at[r.a[0] + "," + r.a[1]] = k; });
+    if (n2 && Object.keys(at).length === R.rules.length && R.rules.length === n1 * n2) {
+      const head = add(t, "tr", "");
+      add(head, "th", names[0] + " \u2193 / " + names[1] + " \u2192", "name");
+      for (let j = 0; j < n2; j++) add(head, "th", R.inputs[1][j]);
+      for (let i = 0; i < n1; i++) {
+        const tr = add(t, "tr", "");
+        add(tr, "th", R.inputs[0][i], "name");
+        for (let j = 0; j < n2; j++) cell(add(tr, "td", ""), at[(i + 1) + "," + (j + 1)]);
+      }
+    } else {
+      const head = add(t, "tr", "");
+      ["rule", "if", "then"].forEach(function (h) { add(head, "th", h, "name"); });
+      R.rules.forEach(function (r, k) {
+        const tr = add(t, "tr", "");
+        add(tr, "td", String(k + 1), "name");
+        add(tr, "td", r.a.map(function (a, i) { return a === 0 ? "any" : (a < 0 ? "not " : "") + R.inputs[i][Math.abs(a) - 1]; }).join(", "), "name");
+        cell(add(tr, "td", ""), k);
+      });
+    }
+    note.textContent = R.rules.length + " rules, each cell the set of the first output it names" +
+      (S ? "; " + changed + " changed from the start (" + start.controller + "), marked, the start's in each marked cell's tooltip." : "; no start to compare with.");
+  }

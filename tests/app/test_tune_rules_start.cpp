@@ -25,9 +25,9 @@ const std::string kConfig = std::string(RRR_SOURCE_DIR) + "/configs/rules_middle
 /// The shipped config over 1 s (a circle twice as fast as the paper's: the table's own result
 /// is 87 mm there), with a budget of 40 candidates.
 Config short_case() {
-  return load_config_file(kConfig, {"trajectory.duration=1.0", "simulation.output_dt=2e-3",
-                                    "tuning.population=10", "tuning.generations=3",
-                                    "tuning.threads=2"});
+  return load_config_file(
+      kConfig, {"trajectory.duration=1.0", "simulation.output_dt=2e-3", "tuning.population=10",
+                "tuning.generations=3", "tuning.threads=2"});
 }
 
 }  // namespace
@@ -46,10 +46,10 @@ TEST_CASE("rules genes from the all-middle table reach the paper's rule table",
   const std::vector<ControllerRun> runs = test::run_every_controller(c);
   REQUIRE(runs.size() == 3);
   const RunMetrics &pd = runs[0].result.metrics, &table = runs[1].result.metrics,
-                &nothing = runs[2].result.metrics;
+                   &nothing = runs[2].result.metrics;
   REQUIRE(runs[1].name == "table3");
   REQUIRE(table.max_abs_tau_all <= pd.max_abs_tau_all);  // the table meets the bound
-  CHECK(nothing.max_abs_tau_all < 1e-12);                 // the start applies no torque
+  CHECK(nothing.max_abs_tau_all < 1e-12);                // the start applies no torque
 
   TuneOptions t;
   t.dir = std::string(TEST_TMP_DIR) + "/tune-rules-start-" + std::to_string(::getpid());
@@ -64,8 +64,8 @@ TEST_CASE("rules genes from the all-middle table reach the paper's rule table",
   const ControllerRun again =
       test::run_on_nominal(tuned, test::controller_named(tuned, "all_middle_tuned"));
   INFO("tuned " << again.result.metrics.max_e_xy << " m at " << again.result.metrics.max_abs_tau_all
-                << " N m; the paper's table " << table.max_e_xy << " m at "
-                << table.max_abs_tau_all << " N m; bound " << pd.max_abs_tau_all);
+                << " N m; the paper's table " << table.max_e_xy << " m at " << table.max_abs_tau_all
+                << " N m; bound " << pd.max_abs_tau_all);
   CHECK(again.result.metrics.max_abs_tau_all <= pd.max_abs_tau_all);
   CHECK(again.result.metrics.max_e_xy <= table.max_e_xy);
   // The consequents the tuned file holds are the result's genes, rounded (not the start's).

@@ -83,6 +83,18 @@ before(async () => {
   folders.flcPareto = path.join(SCRATCH, "flc-pareto");
   rrr(["tune", "-q", "configs/my_flc.yaml", ...FAST, "--pareto", "2", "-o", folders.flcPareto]);
   rrr(["report", folders.flcPareto]);
+  // Tunes of a fuzzy system's own sets (the paper's fuzzy PD) and rules (the all-middle rule
+  // table of configs/rules_middle.yaml), over 1 s (0.5 s leaves no candidate feasible), no
+  // hybrid polls (two per gene); population 10: of the rules tune's first 10 candidates one
+  // beats the start (of 8, none). The pages draw the tuned sets and rules against the start.
+  const SHORT = ["--set", "trajectory.duration=1.0", "--set", "simulation.output_dt=2e-3",
+    "--population", "10", "--generations", "2", "--threads", "1", "--set", "tuning.hybrid=none"];
+  folders.tuneMf = path.join(SCRATCH, "tune-mf");
+  rrr(["tune", "-q", ...SHORT, "--set", "tuning.genes=mf", "-o", folders.tuneMf]);
+  rrr(["report", folders.tuneMf]);
+  folders.tuneRules = path.join(SCRATCH, "tune-rules");
+  rrr(["tune", "-q", "configs/rules_middle.yaml", ...SHORT, "-o", folders.tuneRules]);
+  rrr(["report", folders.tuneRules]);
   browser = await chromium.launch({
     executablePath: CHROMIUM,
     args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",

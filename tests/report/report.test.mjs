@@ -8,9 +8,10 @@
 // Under CI=true a missing chromium or playwright-core fails; elsewhere the tests are skipped
 // with a message (scripts/setup.sh --test installs both).
 //
-// The tests are in run_pages.mjs, tune_pages.mjs and figures.mjs; fixtures.mjs makes the
+// The tests are in run_pages.mjs, tune_pages.mjs, tune_start.mjs and figures.mjs; fixtures.mjs makes the
 // folders they open, once.
 import "./fixtures.mjs";
 import "./run_pages.mjs";
 import "./tune_pages.mjs";
+import "./tune_start.mjs";
 import "./figures.mjs";

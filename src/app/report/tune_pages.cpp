@@ -8,6 +8,7 @@
 #include "rrr/app/fis_picture.hpp"
 #include "rrr/app/level1.hpp"
 #include "rrr/app/report/pages.hpp"
+#include "rrr/app/report/tune_start.hpp"
 #include "rrr/io/output_files.hpp"
 #include "rrr/io/tuned_parameters.hpp"
 
@@ -81,6 +82,18 @@ std::string controller_json(const ControllerConfig& c) {
          json_number(c.scaling.su) + "]}";
 }
 
+/// The tuned controller's rules and its start system's sets and rules (tune_start.hpp), for
+/// the page to draw the tuned sets and rules against the start: ",\"rules\":...,\"start\":
+/// {...}" (null with \"start_note\" saying why when there is no start to draw).
+std::string start_json(const std::string& dir, const ControllerConfig& tuned) {
+  const TuneStart start = tune_start(dir);
+  std::string s = ",\"rules\":" + rules_json(tuned) + ",\"start\":";
+  if (!start.controller) return s + "null,\"start_note\":" + json_string(start.why_none);
+  const ControllerConfig& k = *start.controller;
+  return s + "{\"controller\":" + json_string(k.name) + ",\"picture\":" + fuzzy_picture_json(k) +
+         ",\"rules\":" + rules_json(k) + "}";
+}
+
 /// The tune of folder dir as its files say.
 struct TuneFolder {
   Config config;
@@ -144,7 +157,8 @@ PageParts tune_page(const std::string& dir) {
   if (std::isfinite(f.bound) && f.bound > 0.0)
     p.bounds.push_back(bound_json("the tune's torque bound", f.bound));
   p.extra = ",\"tune\":{\"history\":" + history_json(f) + ",\"fis\":" +
-            (level1_tuned(f.tuned.type) ? controller_json(f.tuned) : std::string("null")) + "}";
+            (level1_tuned(f.tuned.type) ? controller_json(f.tuned) : std::string("null")) +
+            (level1_tuned(f.tuned.type) ? start_json(dir, f.tuned) : std::string()) + "}";
   return p;
 }
 
