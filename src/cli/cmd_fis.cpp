@@ -110,7 +110,8 @@ void setup_fis(CLI::App& app, Action& action) {
         const bool sched = k.type == ControllerType::FisPid;
         const GainSchedule g = sched ? gain_schedule(k) : GainSchedule{};
         write_c_controller(ex->output, f,
-                           {scaling, k.torque_limit, fis_inputs(k), sched ? &g : nullptr});
+                           {scaling, k.torque_limit, fis_inputs(k), sched ? &g : nullptr,
+                            sched ? 0.0 : k.ki, k.c0});
         return 0;
       }
       // A .fll's Centroid takes its cells: the sampled centroid's, else the file's own or 100.

@@ -250,7 +250,7 @@ CController c_controller(const InferenceSystem& fis, const CExportLaw& law,
   // NAME_tau: a direct-action controller reading (e, de); its inputs then are e_hat, de_hat.
   const bool hats = ni == 2 && law.inputs.signal[0] == FisSignal::Error &&
                     law.inputs.signal[1] == FisSignal::Rate;
-  const bool tau = hats && !law.schedule;
+  const bool tau = hats && !law.schedule && law.ki == 0.0 && law.c0 == 0.0;
   std::string params, clamped;
   for (int w = 0; w < ni; ++w) {
     const std::string x = "x" + std::to_string(w + 1), k = std::to_string(w);

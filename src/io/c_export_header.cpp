@@ -104,9 +104,19 @@ std::string limit_text(double torque_limit) {
 
 /// What the law does with the outputs: S_u u, or the gain schedule of a fis_pid.
 std::string law_text(const CExportLaw& law, const std::string& name, bool tau) {
+  const std::string su = "S_u = " + literal(law.scaling.su) + " N m, u the first output";
+  const std::string limit = "; torque limit " + limit_text(law.torque_limit) + ".\n   ";
+  // An integral term's state is the caller's (it needs the anti-windup's hold, model.md 5c).
+  if (!law.schedule && (law.ki > 0.0 || law.c0 > 0.0))
+    return "Torque: tau = S_u u + " +
+           (law.ki > 0.0 ? "K_I z, K_I = " + literal(law.ki) + " N m/(rad s), z the integral of e"
+                         : "C_0 v, C_0 = " + literal(law.c0) + " N m/s, v the integral of u") +
+           ", " + su + limit +
+           "No torque entry: the integral and its anti-windup (hold it while the unlimited "
+           "torque exceeds the limit and the integrand pushes it further) are the caller's; "
+           "add the term to S_u u.";
   if (!law.schedule)
-    return "Torque: tau = S_u u, S_u = " + literal(law.scaling.su) + " N m, u the first output" +
-           "; torque limit " + limit_text(law.torque_limit) + ".\n   " +
+    return "Torque: tau = S_u u, " + su + limit +
            (tau ? name + "_tau(e, de) is that controller."
                 : "No torque entry (one is written for the inputs (e, de) alone): apply "
                   "S_u to u at the inputs above.");

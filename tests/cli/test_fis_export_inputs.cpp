@@ -94,3 +94,30 @@ TEST_CASE("fis export writes a three-input FIS and a schedule's FIS whole", "[cl
       require_same_surface(InferenceSystem(original, z), InferenceSystem(back, z));
     }
 }
+
+TEST_CASE("fis export --format c of a fuzzy PD + I or a parallel fuzzy PID writes no NAME_tau",
+          "[cli][c_export][integral]") {
+  // Their integral's state (and its anti-windup) is the caller's: a NAME_tau(e, de) would be
+  // the controller without its integral. The header says how the term adds to S_u u.
+  struct Case {
+    std::string name, controller, term;
+  };
+  const std::vector<Case> cases = {
+      {"plain", "{name: plain, type: fuzzy_pd, scaling: {se: 10, sce: 1, su: 2}}", ""},
+      {"pdi", "{name: pdi, type: fuzzy_pd, scaling: {se: 10, sce: 1, su: 2}, ki: 2}",
+       "tau = S_u u + K_I z, K_I = 2 N m/(rad s)"},
+      {"fpar", "{name: fpar, type: fuzzy_pd, scaling: {se: 10, sce: 1, su: 2}, c0: 20}",
+       "tau = S_u u + C_0 v, C_0 = 20 N m/s"}};
+  for (const Case& c : cases) {
+    INFO(c.name);
+    const std::string out = test::scratch_path("fis-export-inputs", c.name + ".c");
+    const Outcome o =
+        rrr_sim("fis export " + config(c.name, c.controller) + " --format c -o " + out);
+    REQUIRE(o.status == 0);
+    std::ifstream in(out.substr(0, out.size() - 1) + "h");
+    const std::string header((std::istreambuf_iterator<char>(in)), {});
+    const bool tau = header.find(c.name + "_tau(") != std::string::npos;
+    CHECK(tau == c.term.empty());
+    if (!c.term.empty()) CHECK_THAT(header, Catch::Contains(c.term));
+  }
+}

@@ -32,6 +32,10 @@ struct CExportLaw {
   double torque_limit = 0.0;
   FisInputs inputs;                        ///< count: the FIS's input count
   const GainSchedule* schedule = nullptr;  ///< a fis_pid's (its FIS's outputs by index)
+  /// The integral terms of a fuzzy PD + I (K_I z) and a parallel fuzzy PID (C_0 v, v the
+  /// integral of u): their state is the caller's, so no NAME_tau is written and the header
+  /// says how the term adds to S_u u (model.md 5c).
+  double ki = 0.0, c0 = 0.0;
 };
 
 /// NAME.h and NAME.c for an inference system of 1 to 3 inputs and one or more outputs:
