@@ -163,6 +163,7 @@ if(MPI_CXX_FOUND AND RRR_MPI)
 endif()
 
 add_library(rrr_io
+            src/io/actuator_config.cpp
             src/io/c_export.cpp
             src/io/config_check_names.cpp
             src/io/config_check_work.cpp

@@ -8,6 +8,7 @@ add_executable(rrr-tests
                app/test_fis_picture.cpp
                app/test_imported_controller.cpp
                app/test_pareto_tight_end.cpp
+               app/test_per_actuator.cpp
                app/test_report.cpp
                app/test_report_files.cpp
                app/test_report_integral.cpp
@@ -28,6 +29,7 @@ add_executable(rrr-tests
                cli/test_cli_process.cpp
                cli/test_fis_export_inputs.cpp
                cli/test_mpi.cpp
+               cli/test_per_actuator_cli.cpp
                cli/test_pareto.cpp
                cli/test_search_needs.cpp
                cli/test_tune_names.cpp

@@ -337,12 +337,14 @@ def workspace(config, grid=101, phi=0.0):
 
 class Controller:
     """A controller of a config as the simulation builds it (see :func:`controller`):
-    ``name``, ``type``, and for a fuzzy one its system's ``inputs`` and ``outputs`` (names)."""
+    ``name``, ``type``, ``actuator`` (whose system ``eval`` evaluates), and for a fuzzy one
+    its system's ``inputs`` and ``outputs`` (names)."""
 
     def __init__(self, handle):
         self._c = handle
         self.name = handle.name
         self.type = handle.type
+        self.actuator = handle.actuator
         self.inputs = list(handle.inputs)
         self.outputs = list(handle.outputs)
 
@@ -364,11 +366,14 @@ class Controller:
         return f"<rrrsim.Controller {self.name} ({self.type})>"
 
 
-def controller(config, name):
+def controller(config, name, actuator=1):
     """The controller called name in the config (scaling: auto resolved by level 1, as a run
     resolves it). config: a :class:`Config`, or a path or dict (None: the embedded default)
     read for its controllers as ``rrr-sim fis eval`` reads it, so that a system the run
-    refuses (e.g. its input count) still evaluates; its ``tau`` then raises the run's error."""
+    refuses (e.g. its input count) still evaluates; its ``tau`` then raises the run's error.
+    actuator: 1, 2 or 3, whose file ``eval`` evaluates when the controller has one per
+    actuator (``rrr-sim fis eval --actuator``; one file serves all three); ``tau`` is every
+    actuator's."""
     handle = config._handle if isinstance(config, Config) else _load(config, None, None,
                                                                      "controllers")
-    return Controller(_core._Controller(handle, name))
+    return Controller(_core._Controller(handle, name, actuator))

@@ -9,6 +9,7 @@
 #include "errors.hpp"
 #include "rrr/app/assembly.hpp"
 #include "rrr/app/level1.hpp"
+#include "rrr/io/actuator_config.hpp"
 
 namespace py = pybind11;
 
@@ -24,7 +25,12 @@ class Controller {
   /// `rrr-sim fis eval` loads: any of the readers' 1 to 3 inputs; rrrsim.controller of a path
   /// or dict). The torque law needs the config a run accepts: where the run refuses it, tau
   /// raises the run's error and eval still works.
-  Controller(const LoadedConfig& loaded, const std::string& name) {
+  /// actuator: 1, 2 or 3, whose file and scaling eval uses (model.md 5c: one FIS per actuator;
+  /// a single file serves all three); tau is every actuator's.
+  Controller(const LoadedConfig& loaded, const std::string& name, int actuator)
+      : actuator_(actuator) {
+    if (actuator < 1 || actuator > 3)
+      throw UsageError("actuator must be 1, 2 or 3 (got " + std::to_string(actuator) + ")");
     bool found = false;
     std::string names;
     for (const auto& k : loaded.config.controllers) {
@@ -57,10 +63,12 @@ class Controller {
     // Every controller with a fuzzy system: a fis_pid's is its schedule (outputs dKp, ...).
     if (config_.type == rrr::ControllerType::FuzzyPd || config_.type == rrr::ControllerType::Fis ||
         config_.type == rrr::ControllerType::FisPid)
-      system_ = std::make_unique<rrr::InferenceSystem>(rrr::make_inference_system(config_));
+      system_ = std::make_unique<rrr::InferenceSystem>(
+          rrr::make_inference_system(rrr::actuator_config(config_, actuator - 1)));
   }
 
   std::string name() const { return config_.name; }
+  int actuator() const { return actuator_; }
   std::string type() const { return rrr::enum_name(config_.type); }
   bool fuzzy() const { return system_ != nullptr; }
   /// The fuzzy system's input and output names (empty lists for another controller).
@@ -148,6 +156,7 @@ class Controller {
 
  private:
   rrr::ControllerConfig config_;
+  int actuator_ = 1;
   bool runnable_ = false;         ///< config_ is from the config a run accepts
   std::exception_ptr law_error_;  ///< why there is no law_: the run's config error
   std::unique_ptr<rrr::ControlLaw> law_;
@@ -158,8 +167,10 @@ class Controller {
 
 void bind_controller(py::module_& m) {
   py::class_<Controller>(m, "_Controller")
-      .def(py::init<const LoadedConfig&, const std::string&>())
+      .def(py::init<const LoadedConfig&, const std::string&, int>(), py::arg("config"),
+           py::arg("name"), py::arg("actuator") = 1)
       .def_property_readonly("name", &Controller::name)
+      .def_property_readonly("actuator", &Controller::actuator)
       .def_property_readonly("type", &Controller::type)
       .def_property_readonly("fuzzy", &Controller::fuzzy)
       .def_property_readonly("inputs", [](const Controller& c) { return c.variables(false); })

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "rrr/control/scheduled_pid.hpp"
+#include "rrr/io/actuator_config.hpp"
 #include "rrr/io/tuned_parameters.hpp"
 #include "rrr/tuning/breakpoint_problem.hpp"
 
@@ -84,15 +85,19 @@ ControlLaw make_feedback_law(const ControllerConfig& c) {
   if ((fuzzy || c.type == ControllerType::FisPid) && c.scaling_auto)
     throw std::logic_error("scaling: auto must be resolved by level 1");
   std::array<std::unique_ptr<ActuatorController>, 3> axes;
-  if (fuzzy) {
-    // The one fuzzy law; level 2 evaluates it too (make_control_law of each candidate).
-    const InferenceSystem fis = make_inference_system(c);
-    for (auto& axis : axes) axis = std::make_unique<FuzzyController>(c.scaling, fis, fis_inputs(c));
-    return ControlLaw(std::move(axes), c.torque_limit);
-  }
-  if (c.type == ControllerType::FisPid) {
-    const InferenceSystem fis = make_inference_system(c);
-    for (auto& axis : axes) axis = std::make_unique<ScheduledPid>(gain_schedule(c), c.scaling, fis);
+  if (fuzzy || c.type == ControllerType::FisPid) {
+    // The one fuzzy law (level 2 evaluates it too: make_control_law of each candidate), each
+    // actuator with its own file and scaling (model.md 5c), compiled once when they share one.
+    std::unique_ptr<const InferenceSystem> fis;
+    for (int i = 0; i < 3; ++i) {
+      const ControllerConfig a = actuator_config(c, i);
+      if (!fis || has_actuator_files(c))
+        fis = std::make_unique<const InferenceSystem>(make_inference_system(a));
+      if (fuzzy)
+        axes[size_t(i)] = std::make_unique<FuzzyController>(a.scaling, *fis, fis_inputs(a));
+      else
+        axes[size_t(i)] = std::make_unique<ScheduledPid>(gain_schedule(a), a.scaling, *fis);
+    }
     return ControlLaw(std::move(axes), c.torque_limit);
   }
   for (int i = 0; i < 3; ++i) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "rrr/app/assembly.hpp"
+#include "rrr/io/actuator_config.hpp"
 #include "rrr/io/report_folder.hpp"
 
 namespace rrr {
@@ -80,18 +81,22 @@ std::string fis_picture_json(const InferenceSystem::Description& d,
          ",\"y\":" + numbers(y, 7) + ",\"u\":" + numbers(u, 6) + "}}";
 }
 
-std::string fuzzy_picture_json(const ControllerConfig& c, int grid) {
-  const InferenceSystem system = make_inference_system(c);
+std::string fuzzy_picture_json(const ControllerConfig& c, int grid, int actuator) {
+  const InferenceSystem system = make_inference_system(actuator_config(c, actuator));
   const auto& in = system.description().inputs;
   // The surface over the first two inputs, a third at the middle of its range.
   const double x3 = in.size() > 2 ? 0.5 * (in[2].lo + in[2].hi) : 0.0;
-  return fis_picture_json(
+  std::string json = fis_picture_json(
       system.description(),
       [&](double x1, double x2) {
         const double x[3] = {x1, x2, x3};
         return system.evaluate_one(x, 0);
       },
       grid);
+  if (has_actuator_files(c))
+    json.insert(json.size() - 1,
+                ",\"actuator\":" + std::to_string(actuator + 1) + ",\"actuators\":3");
+  return json;
 }
 
 }  // namespace rrr

@@ -5,6 +5,7 @@
 
 #include "rrr/app/run_controller.hpp"
 #include "rrr/control/fis_ranges.hpp"
+#include "rrr/io/actuator_config.hpp"
 #include "rrr/io/csv.hpp"
 #include "rrr/tuning/level1.hpp"
 
@@ -42,8 +43,14 @@ Level1 run_level1(const Assembly& a, const ControllerConfig& fuzzy) {
   Level1 l;
   l.pd = level1_pd(fuzzy);
   l.pd_run = run_controller(a, l.pd, nullptr, false);
-  if (l.pd_run.result.complete)
-    l.scaling = scaling_from(fuzzy, l.pd, l.pd_run.result.metrics.e_max);
+  if (!l.pd_run.result.complete) return l;
+  // One PD run; each actuator's file gets its own S from its own ranges (model.md 5c,
+  // "Level 1 for any FIS").
+  const double e_max = l.pd_run.result.metrics.e_max;
+  l.scaling = scaling_from(actuator_config(fuzzy, 0), l.pd, e_max);
+  if (has_actuator_files(fuzzy))
+    for (int i = 1; i < 3; ++i)
+      l.other_scalings.push_back(scaling_from(actuator_config(fuzzy, i), l.pd, e_max));
   return l;
 }
 
@@ -73,6 +80,7 @@ std::map<std::string, std::string> resolve_auto_scaling(Assembly& a) {
       continue;
     }
     c.scaling = l.scaling;
+    c.other_scalings = l.other_scalings;
     c.scaling_auto = false;
   }
   return failed;

@@ -11,6 +11,7 @@
 #include "rrr/app/assembly.hpp"
 #include "rrr/app/fis_picture.hpp"
 #include "rrr/app/level1.hpp"
+#include "rrr/io/actuator_config.hpp"
 #include "rrr/io/c_export.hpp"
 #include "rrr/io/csv.hpp"
 #include "rrr/io/fis_export.hpp"
@@ -32,6 +33,7 @@ struct FisOptions {
   std::string points;
   int samples = 0;  ///< 0: default_samples
   int grid = 21;
+  int actuator = 1;  ///< 1, 2 or 3: whose file and scaling (model.md 5c: one FIS per actuator)
 };
 
 const ControllerConfig& fuzzy_controller(const Config& c, const std::string& name) {
@@ -43,6 +45,19 @@ const ControllerConfig& fuzzy_controller(const Config& c, const std::string& nam
   throw UsageError(name.empty()
                        ? "the config has no fuzzy controller (fuzzy_pd, fis or fis_pid)"
                        : "no fuzzy controller (fuzzy_pd, fis or fis_pid) named '" + name + "'");
+}
+
+/// The chosen actuator's controller (--actuator; a single file serves all three actuators).
+ControllerConfig chosen_controller(const Config& c, const FisOptions& o) {
+  return actuator_config(fuzzy_controller(c, o.controller), o.actuator - 1);
+}
+
+/// --actuator N: whose file and scaling (one FIS per actuator, model.md 5c).
+void add_actuator_option(CLI::App& app, FisOptions& o) {
+  app.add_option("--actuator", o.actuator,
+                 "actuator 1, 2 or 3: its own file and scaling when the controller has one per "
+                 "actuator (default 1; one file serves all three)")
+      ->check(CLI::Range(1, 3));
 }
 
 /// A controller's surface: each input sampled over its own range, in the system's units
@@ -88,6 +103,7 @@ void setup_fis(CLI::App& app, Action& action) {
   exp->add_option("-o,--output", ex->output,
                   "output file (- for standard output; c: DIR/NAME.c, also writes DIR/NAME.h)")
       ->required();
+  add_actuator_option(*exp, *ex);
   add_set_option(*exp, ex->sets);
   exp->callback([ex, &action] {
     action = [ex] {
@@ -97,7 +113,7 @@ void setup_fis(CLI::App& app, Action& action) {
         check_output_path(ex->output);
       Config c = load(ex->config, ex->sets, ConfigUse::Controllers);
       for (const std::string& w : c.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-      const ControllerConfig& k = fuzzy_controller(c, ex->controller);
+      const ControllerConfig k = chosen_controller(c, *ex);
       ExportFormat format = ExportFormat::Fis;
       parse_enum(ex->format, format);  // CLI11 let only the table's words in
       const InferenceSystem f = make_inference_system(k);
@@ -161,6 +177,7 @@ void setup_fis(CLI::App& app, Action& action) {
       ->excludes("--grid");
   eval->add_option("-o,--output", ev->output, "output CSV file (- for standard output)")
       ->required();
+  add_actuator_option(*eval, *ev);
   add_set_option(*eval, ev->sets);
   eval->callback([ev, &action] {
     action = [ev] {
@@ -183,7 +200,7 @@ void setup_fis(CLI::App& app, Action& action) {
       check_output_path(ev->output);
       const Config c = load(ev->config, ev->sets, ConfigUse::Controllers);
       for (const std::string& w : c.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-      const ControllerConfig& k = fuzzy_controller(c, ev->controller);
+      const ControllerConfig k = chosen_controller(c, *ev);
       InferenceSystem f = make_inference_system(k);
       if (!own) {
         if (rule == CentroidRule::Exact)
@@ -238,18 +255,20 @@ void setup_fis(CLI::App& app, Action& action) {
       ->check(CLI::Range(2, kMaxGridAxis));
   describe->add_option("-o,--output", de->output, "output JSON file (- for standard output)")
       ->required();
+  add_actuator_option(*describe, *de);
   add_set_option(*describe, de->sets);
   describe->callback([de, &action] {
     action = [de] {
       check_output_path(de->output);
       const Config c = load(de->config, de->sets, ConfigUse::Controllers);
-      const ControllerConfig& k = fuzzy_controller(c, de->controller);
+      const ControllerConfig k = chosen_controller(c, *de);
+      const ControllerConfig& full = fuzzy_controller(c, de->controller);
       const int samples = std::max(1, make_inference_system(k).defuzzifier().samples);
       if (double(de->grid) * de->grid * samples > kMaxFisSamples)
         throw UsageError("--grid " + std::to_string(de->grid) + " with " + k.name + "'s " +
                          std::to_string(samples) + " centroid samples: more than " +
                          format_number(kMaxFisSamples) + " in all (grid^2 x samples)");
-      write_output_file(de->output, fuzzy_picture_json(k, de->grid) + "\n");
+      write_output_file(de->output, fuzzy_picture_json(full, de->grid, de->actuator - 1) + "\n");
       return 0;
     };
   });

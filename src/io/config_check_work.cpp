@@ -38,7 +38,8 @@ double tune_runs(const TuningConfig& t) {
          (1.0 + double(t.scenarios.size()) + double(t.monte_carlo.count));
 }
 
-void Checker::inference_cost(const std::string& path, const ControllerConfig& c) {
+void Checker::inference_cost(const std::string& path, const ControllerConfig& c,
+                             const std::string& file_key) {
   const bool imported = c.type == ControllerType::Fis;
   if (imported
           ? !c.fis || c.fis->kind != SystemKind::Mamdani || c.centroid == ImportedCentroid::Exact
@@ -52,7 +53,7 @@ void Checker::inference_cost(const std::string& path, const ControllerConfig& c)
                      : c.centroid == ImportedCentroid::Matlab ? 101
                      : own                                    ? c.fis->resolution
                                                               : 100;
-  const std::string key = own ? path + ".file" : path + ".inference.samples";
+  const std::string key = own ? path + "." + file_key : path + ".inference.samples";
   const int rules = imported ? int(c.fis->rules.size()) : kPaperRules;
   const double cost = double(rules) * points;
   const std::string estimate = format_number(cost) + " rule evaluations per inference (" +

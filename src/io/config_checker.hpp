@@ -47,7 +47,9 @@ struct Checker {
 
   /// The cost of one evaluation of c (at path): a sampled centroid's points (at most
   /// kMaxInferenceSamples) and its rules x points (at most kMaxRuleSamples).
-  void inference_cost(const std::string& path, const ControllerConfig& c);
+  /// file_key: the key of c's file at path ("file", or "file.<i>" of a list of three).
+  void inference_cost(const std::string& path, const ControllerConfig& c,
+                      const std::string& file_key = "file");
   /// The runs the config asks for: a tune's population x generations x scenarios (the
   /// nominal case, the listed ones, the Monte Carlo draws), `run --scenarios`' controllers x
   /// scenarios; at most kMaxRuns.

@@ -7,6 +7,7 @@
 
 #include "config_checker.hpp"
 #include "rrr/control/reference.hpp"
+#include "rrr/io/actuator_config.hpp"
 #include "rrr/io/make_trajectory.hpp"
 #include "rrr/io/search_needs.hpp"
 #include "rrr/io/tuned_parameters.hpp"
@@ -74,11 +75,15 @@ void Checker::controller(const std::string& path, const ControllerConfig& c) {
   check_control_terms(w, root, path, c);
   if (c.type == ControllerType::FuzzyPd && c.samples == 1)
     fail(path + ".inference.samples", "must be 0 (exact) or >= 2 (got 1)");
-  if (c.type == ControllerType::Fis && c.centroid == ImportedCentroid::Exact && c.fis)
-    if (const std::string why = InferenceSystem::exact_centroid_refusal(*c.fis); !why.empty())
-      fail(path + ".inference.centroid",
-           "exact needs a piecewise-linear Mamdani system, and '" + c.file + "' is not: " + why);
-  inference_cost(path, c);
+  // Each actuator's file by its own semantics (model.md 5c: one file per actuator).
+  for (int i = 0; i < (has_actuator_files(c) ? 3 : 1); ++i) {
+    const ControllerConfig a = actuator_config(c, i);
+    if (a.type == ControllerType::Fis && a.centroid == ImportedCentroid::Exact && a.fis)
+      if (const std::string why = InferenceSystem::exact_centroid_refusal(*a.fis); !why.empty())
+        fail(path + ".inference.centroid",
+             "exact needs a piecewise-linear Mamdani system, and '" + a.file + "' is not: " + why);
+    inference_cost(path, a, file_key(c, i));
+  }
 }
 
 void Checker::tuning(const TuningConfig& t, const SimulationSettings& nominal,

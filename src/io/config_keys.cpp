@@ -45,7 +45,8 @@ class PathArchive {
   void csv_rows(const char*, const std::vector<std::string>&, bool, std::string&,
                 std::vector<double>&, std::vector<Vec3>&) {}
   void fis_file(const char*, std::string&, const std::string&,
-                std::shared_ptr<const InferenceSystem::Description>&, ImportedCentroid&) {}
+                std::shared_ptr<const InferenceSystem::Description>&, ImportedCentroid&,
+                std::vector<ControllerConfig::ActuatorFile>&) {}
   template <typename F>
   void map(const char* k, schema::Style, F&& fn) {
     if (at(k)) enter(depth_ + 1, fn);
@@ -54,9 +55,9 @@ class PathArchive {
   void optional_map(const char* k, schema::Style st, bool&, F&& fn) {
     map(k, st, fn);
   }
-  template <typename F>
-  void auto_or_map(const char* k, bool&, F&& fn) {
-    map(k, schema::Style::Flow, fn);
+  template <typename T, typename F>
+  void auto_map_or_list(const char* k, bool&, T& first, std::vector<T>&, F&& fn) {
+    map(k, schema::Style::Flow, [&](auto& s) { fn(s, first); });
   }
   void keyword_or_number(const char*, const char*, bool&, double&, Bound) {}
   template <typename T, typename F>

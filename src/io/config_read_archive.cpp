@@ -196,16 +196,52 @@ void ReadArchive::maxima_note(const char* k, const std::string& file,
 
 void ReadArchive::fis_file(const char* k, std::string& file, const std::string& output,
                            std::shared_ptr<const InferenceSystem::Description>& fis,
-                           ImportedCentroid& centroid) {
+                           ImportedCentroid& centroid,
+                           std::vector<ControllerConfig::ActuatorFile>& others) {
   if (!s_.has(k)) return;
-  file = resolve_path(s_.walker(), s_.text(k, ""));
-  centroid = is_fll_path(file) ? ImportedCentroid::Fuzzylite : ImportedCentroid::Matlab;
-  try {
-    fis = std::make_shared<const InferenceSystem::Description>(read_fis_file(file, output));
-    maxima_note(k, file, *fis);
-  } catch (const FisFileError& e) {
-    s_.walker().fail(s_.get(k), s_.join(k), Fault::Value, e.what());
+  const YAML::Node n = s_.get(k);
+  // One file (all three actuators), or a list of three, one per actuator (model.md 5c).
+  auto read_one = [&](const YAML::Node& node, const std::string& path, std::string& f,
+                      std::shared_ptr<const InferenceSystem::Description>& d) {
+    if (!node.IsScalar()) {
+      s_.walker().fail(node, path, Fault::Structure,
+                       "must be a file name (got " + show(node) + ")");
+      return;
+    }
+    f = resolve_path(s_.walker(), node.Scalar());
+    try {
+      d = std::make_shared<const InferenceSystem::Description>(read_fis_file(f, output));
+      maxima_note(k, f, *d);
+    } catch (const FisFileError& e) {
+      s_.walker().fail(node, path, Fault::Value, e.what());
+    }
+  };
+  if (!n.IsSequence()) {
+    read_one(n, s_.join(k), file, fis);
+  } else if (n.size() != 3) {
+    s_.walker().fail(n, s_.join(k), Fault::Structure,
+                     "must be one file or a list of three, one per actuator (got a list of " +
+                         std::to_string(n.size()) + ")");
+    return;
+  } else {
+    others.assign(2, {});
+    read_one(n[0], s_.join(k) + ".0", file, fis);
+    for (size_t i = 1; i < 3; ++i)
+      read_one(n[i], s_.join(k) + "." + std::to_string(i), others[i - 1].file, others[i - 1].fis);
   }
+  centroid = is_fll_path(file) ? ImportedCentroid::Fuzzylite : ImportedCentroid::Matlab;
+  // The default centroid is the file's tool's (model.md 6b, round 4): files of two tools have
+  // no common default, so the controller must name one.
+  const YAML::Node inference = s_.get("inference");
+  const bool named = inference && inference.IsMap() && inference["centroid"];
+  for (size_t i = 0; i < others.size() && !named; ++i)
+    if (!others[i].file.empty() && is_fll_path(others[i].file) != is_fll_path(file)) {
+      s_.walker().fail(n[i + 1], s_.join(k) + "." + std::to_string(i + 1), Fault::Value,
+                       "'" + others[i].file + "' and '" + file +
+                           "' are files of two tools, whose default centroids differ: set "
+                           "inference.centroid (matlab, fuzzylite or exact)");
+      break;
+    }
 }
 
 void ReadArchive::keyword_or_number(const char* k, const char* word, bool& is_word, double& v,

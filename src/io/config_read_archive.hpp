@@ -67,9 +67,11 @@ class ReadArchive {
   /// The file relative to the config; a fault in it is one line of its own file and line.
   /// The centroid becomes the file's tool's (model.md 6b, round 4), which inference.centroid,
   /// read after, may change.
+  /// A list of three files is one per actuator (model.md 5c): others gets actuators 2 and 3's;
+  /// files of two tools (whose default centroids differ) need inference.centroid.
   void fis_file(const char* k, std::string& file, const std::string& output,
                 std::shared_ptr<const InferenceSystem::Description>& fis,
-                ImportedCentroid& centroid);
+                ImportedCentroid& centroid, std::vector<ControllerConfig::ActuatorFile>& others);
 
   template <typename F>
   void map(const char* k, Style, F&& fn) {
@@ -81,22 +83,47 @@ class ReadArchive {
     present = true;
     map(k, st, fn);
   }
-  template <typename F>
-  void auto_or_map(const char* k, bool& is_auto, F&& fn) {
+  /// 'auto', one mapping (first), or a list of three mappings (first and others, one per
+  /// actuator, model.md 5c).
+  template <typename T, typename F>
+  void auto_map_or_list(const char* k, bool& is_auto, T& first, std::vector<T>& others, F&& fn) {
     const YAML::Node n = s_.get(k);
     if (n && n.IsScalar() && n.Scalar() == "auto") {
       is_auto = true;
       return;
     }
+    auto one = [&fn](T& element) {
+      T* e = &element;
+      return [&fn, e](auto& a) { fn(a, *e); };
+    };
+    if (n && n.IsSequence()) {
+      if (n.size() != 3) {
+        s_.walker().fail(n, s_.join(k), Fault::Structure,
+                         "must be one mapping or a list of three, one per actuator (got a list "
+                         "of " +
+                             std::to_string(n.size()) + ")");
+        return;
+      }
+      others.assign(2, first);
+      T* elements[] = {&first, &others[0], &others[1]};
+      for (size_t i = 0; i < 3; ++i) {
+        const std::string path = s_.join(k) + "." + std::to_string(i);
+        if (!n[i].IsMap())
+          s_.walker().fail(n[i], path, Fault::Structure,
+                           "must be a mapping (got " + show(n[i]) + ")");
+        read(s_.walker(), n[i].IsMap() ? n[i] : YAML::Node(), path, one(*elements[i]));
+      }
+      return;
+    }
     if (n && !n.IsMap()) {
       KeyArchive keys;
-      fn(keys);
+      fn(keys, first);
       std::string list;
       for (const auto& key : keys.keys) list += (list.empty() ? "" : ", ") + key;
       s_.walker().fail(n, s_.join(k), Fault::Structure,
-                       "must be 'auto' or {" + list + "} (got " + show(n) + ")");
+                       "must be 'auto', {" + list + "} or a list of three (got " + show(n) + ")");
     }
-    read(s_.walker(), n && n.IsMap() ? n : YAML::Node(), s_.join(k), fn);
+    read(s_.walker(), n && n.IsMap() ? n : YAML::Node(), s_.join(k), one(first));
   }
   void keyword_or_number(const char* k, const char* word, bool& is_word, double& v, Bound b);
   template <typename T, typename F>

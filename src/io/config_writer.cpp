@@ -68,9 +68,14 @@ class WriteArchive {
                 std::vector<double>&, std::vector<Vec3>&) {
     text(k, file);
   }
+  /// One file, or the list of three (one per actuator, model.md 5c).
   void fis_file(const char* k, std::string& file, const std::string&,
-                std::shared_ptr<const InferenceSystem::Description>&, ImportedCentroid&) {
-    text(k, file);
+                std::shared_ptr<const InferenceSystem::Description>&, ImportedCentroid&,
+                std::vector<ControllerConfig::ActuatorFile>& others) {
+    if (others.empty()) return text(k, file);
+    key(k) << YAML::BeginSeq << YAML::DoubleQuoted << file;
+    for (const ControllerConfig::ActuatorFile& f : others) e_ << YAML::DoubleQuoted << f.file;
+    e_ << YAML::EndSeq;
   }
   template <typename F>
   void map(const char* k, Style st, F&& fn) {
@@ -84,12 +89,22 @@ class WriteArchive {
   void optional_map(const char* k, Style st, bool& present, F&& fn) {
     if (present) map(k, st, fn);
   }
-  template <typename F>
-  void auto_or_map(const char* k, bool& is_auto, F&& fn) {
-    if (is_auto)
+  /// 'auto', one flow mapping, or a list of three flow mappings.
+  template <typename T, typename F>
+  void auto_map_or_list(const char* k, bool& is_auto, T& first, std::vector<T>& others, F&& fn) {
+    if (is_auto) {
       key(k) << "auto";
-    else
-      map(k, Style::Flow, fn);
+    } else if (others.empty()) {
+      map(k, Style::Flow, [&](auto& s) { fn(s, first); });
+    } else {
+      key(k) << YAML::BeginSeq;
+      for (T* element : {&first, &others[0], &others[1]}) {
+        e_ << YAML::Flow << YAML::BeginMap;
+        fn(*this, *element);
+        e_ << YAML::EndMap;
+      }
+      e_ << YAML::EndSeq;
+    }
   }
   void keyword_or_number(const char* k, const char* word, bool& is_word, double& v, Bound) {
     if (is_word)

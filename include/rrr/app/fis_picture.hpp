@@ -31,7 +31,10 @@ std::string fis_picture_json(const InferenceSystem::Description& d,
                              int grid = kPictureSurfaceGrid);
 
 /// The picture of a fuzzy controller (fuzzy_pd or fis): its description and its surface as
-/// the controller computes it (the built-in's exact centroid included).
-std::string fuzzy_picture_json(const ControllerConfig& c, int grid = kPictureSurfaceGrid);
+/// the controller computes it (the built-in's exact centroid included). Of actuator
+/// `actuator`'s (0, 1, 2) file; a controller with a file per actuator (model.md 5c) adds
+/// "actuator": actuator + 1 and "actuators": 3, so that a reader says whose system it draws.
+std::string fuzzy_picture_json(const ControllerConfig& c, int grid = kPictureSurfaceGrid,
+                               int actuator = 0);
 
 }  // namespace rrr

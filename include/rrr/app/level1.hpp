@@ -5,6 +5,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include "rrr/app/assembly.hpp"
 #include "rrr/io/results.hpp"
@@ -14,7 +15,10 @@ namespace rrr {
 struct Level1 {
   ControllerConfig pd;   ///< level1_pd of the fuzzy controller
   ControllerRun pd_run;  ///< its nominal run (figures only)
-  FuzzyScaling scaling;  ///< S_e, S_ce, S_u (level1_scaling)
+  FuzzyScaling scaling;  ///< S_e, S_ce, S_u (level1_scaling); actuator 1's with a file per actuator
+  /// Actuators 2 and 3's, each from its own file's ranges, when the controller has a file per
+  /// actuator (model.md 5c); empty otherwise.
+  std::vector<FuzzyScaling> other_scalings;
 };
 
 /// Throws std::runtime_error "<what>: the PD run (kp = .., kd = ..) failed: <status>" if the PD

@@ -159,6 +159,16 @@ struct ControllerConfig {
   std::string file;
   std::string output;
   std::shared_ptr<const InferenceSystem::Description> fis;
+  /// One FIS per actuator (model.md 5c): when `file` lists three files, actuators 2 and 3's
+  /// (actuator 1's are `file` and `fis`); empty: one file serves all three actuators.
+  struct ActuatorFile {
+    std::string file;
+    std::shared_ptr<const InferenceSystem::Description> fis;
+  };
+  std::vector<ActuatorFile> other_files;
+  /// When `scaling` lists three mappings, actuators 2 and 3's (actuator 1's is `scaling`);
+  /// empty: `scaling` serves all three actuators.
+  std::vector<FuzzyScaling> other_scalings;
   ImportedCentroid centroid = ImportedCentroid::Matlab;
   /// type: fis (model.md 5c): what each FIS input reads; empty: the defaults by count.
   std::vector<FisSignal> inputs;

@@ -25,6 +25,13 @@ void check_values(Walker& w, const YAML::Node& root, const Config& c);
 void check_control_terms(Walker& w, const YAML::Node& root, const std::string& path,
                          const ControllerConfig& c);
 
+/// The keys of the scaling of the controller at path: "scaling", or "scaling.0" to
+/// "scaling.2" when it lists one mapping per actuator (model.md 5c).
+std::vector<std::string> scaling_keys(const YAML::Node& root, const std::string& path);
+
+/// The key naming actuator i's (0, 1, 2) file: "file", or "file.<i>" when `file` lists three.
+std::string file_key(const ControllerConfig& c, int i);
+
 /// The nominal trajectory and each scenario's own: the start pose closes the loops and the
 /// whole path stays reachable and regular. Near-singular paths add warnings to c.
 void check_paths(Walker& w, const YAML::Node& root, Config& c);

@@ -87,7 +87,8 @@ class KeyArchive {
     add(k);
   }
   void fis_file(const char* k, std::string&, const std::string&,
-                std::shared_ptr<const InferenceSystem::Description>&, ImportedCentroid&) {
+                std::shared_ptr<const InferenceSystem::Description>&, ImportedCentroid&,
+                std::vector<ControllerConfig::ActuatorFile>&) {
     add(k);
   }
   template <typename F>
@@ -101,10 +102,11 @@ class KeyArchive {
   void optional_map(const char* k, Style st, bool&, F&& fn) {
     map(k, st, fn);
   }
-  template <typename F>
-  void auto_or_map(const char* k, bool&, F&& fn) {
+  /// A list's elements have the keys of the one mapping.
+  template <typename T, typename F>
+  void auto_map_or_list(const char* k, bool&, T& first, std::vector<T>&, F&& fn) {
     add(k);
-    if (descend_) map(k, Style::Flow, fn);
+    if (descend_) map(k, Style::Flow, [&](auto& s) { fn(s, first); });
   }
   void keyword_or_number(const char* k, const char*, bool&, double&, Bound) { add(k); }
   template <typename T, typename F>

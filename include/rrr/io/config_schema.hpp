@@ -13,10 +13,13 @@
 //   gene_groups(key, GeneGroups&) (tuning.genes: one group or a list, config_genes.hpp),
 //   signals(key, vector<FisSignal>&) (a FIS's inputs: a list of signal words),
 //   words(key, vector<string>&) (a list of names: tuning.mf),
-//   fis_file(key, file, output, system, centroid) (an imported controller's .fis or .fll; the
-//   reader sets the centroid to the file's tool's, the default of inference.centroid);
+//   fis_file(key, file, output, system, centroid, others) (an imported controller's .fis or
+//   .fll, or a list of three, one per actuator (others: actuators 2 and 3's); the reader sets
+//   the centroid to the file's tool's, the default of inference.centroid);
 //   map(key, Style, fn), optional_map(key, Style, bool& present, fn),
-//   auto_or_map(key, bool& is_auto, fn), keyword_or_number(key, word, bool& is_word, double&,
+//   auto_or_map(key, bool& is_auto, fn), auto_map_or_list(key, bool& is_auto, T& first,
+//   vector<T>& others, fn(archive, T&)) ('auto', one mapping, or a list of three: first and
+//   the two others), keyword_or_number(key, word, bool& is_word, double&,
 //   Bound), list(key, noun, vector<T>&, fn(archive, T&));
 //   require(key); include(cond): true for the reader and the lister, cond for the writer (a
 //   key written only when it says something); cases(selector, value, OtherKeys, phrase, fn):
@@ -203,7 +206,8 @@ void visit(A& a, ControllerConfig& c) {
       // model.md 6b: the output first, so that reading the file can pick it.
       if (type == ControllerType::Fis && a.include(!c.output.empty())) a.text("output", c.output);
       a.require("file");
-      a.fis_file("file", c.file, c.output, c.fis, c.centroid);
+      // model.md 5c: one file, or a list of three, one per actuator.
+      a.fis_file("file", c.file, c.output, c.fis, c.centroid, c.other_files);
     }
     // model.md 5c: what each FIS input reads (before the scaling, whose factors follow it).
     if (type == ControllerType::Fis && a.include(!c.inputs.empty())) a.signals("inputs", c.inputs);
@@ -226,15 +230,22 @@ void visit(A& a, ControllerConfig& c) {
       // Scaling by signal ("Round-4 decisions"): a factor is written for each signal read;
       // a factor given for a signal not read is refused by the checks.
       const FisInputs in = fis_inputs(c);
-      a.auto_or_map("scaling", c.scaling_auto, [&](auto& s) {
-        if (s.include(in.reads(FisSignal::Error))) s.number("se", c.scaling.se, positive);
-        // sce = 0 switches the rate input off; level 1 gives it for kd = 0 (S_ce = K_D S_e /
-        // K_P, model.md 6), and a written config must load again.
-        if (s.include(in.reads(FisSignal::Rate))) s.number("sce", c.scaling.sce, non_negative);
-        if (s.include(in.reads(FisSignal::Integral))) s.number("si", c.scaling.si, non_negative);
-        // Read on a fis_pid too, so that the checks can say why it does not apply.
-        if (s.include(fuzzy)) s.number("su", c.scaling.su, positive);
-      });
+      // One mapping for all actuators or a list of three, one per actuator (model.md 5c).
+      a.auto_map_or_list("scaling", c.scaling_auto, c.scaling, c.other_scalings,
+                         [&](auto& s, FuzzyScaling& k) {
+                           if (s.include(in.reads(FisSignal::Error)))
+                             s.number("se", k.se, positive);
+                           // sce = 0 switches the rate input off; level 1 gives it for kd = 0
+                           // (S_ce = K_D S_e / K_P, model.md 6), and a written config must
+                           // load again.
+                           if (s.include(in.reads(FisSignal::Rate)))
+                             s.number("sce", k.sce, non_negative);
+                           if (s.include(in.reads(FisSignal::Integral)))
+                             s.number("si", k.si, non_negative);
+                           // Read on a fis_pid too, so that the checks can say why it does not
+                           // apply.
+                           if (s.include(fuzzy)) s.number("su", k.su, positive);
+                         });
     }
     if (imported)
       a.map("inference", Style::Flow, [&](auto& s) {

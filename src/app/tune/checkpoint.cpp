@@ -193,6 +193,7 @@ std::vector<std::string> tune_input_files(const Config& config, std::vector<std:
   for (const ControllerConfig& c : config.controllers) {
     extra.push_back(c.torque.file);
     if (c.type == ControllerType::Fis) extra.push_back(c.file);
+    for (const ControllerConfig::ActuatorFile& f : c.other_files) extra.push_back(f.file);
   }
   std::vector<std::string> out;
   for (const std::string& f : extra)
