@@ -138,6 +138,7 @@ add_library(rrr_tuning src/tuning/level1.cpp src/tuning/ga.cpp src/tuning/breakp
                        src/tuning/scenario.cpp src/tuning/caching_evaluator.cpp
                        src/tuning/ga_operators.cpp src/tuning/auglag.cpp
                        src/tuning/tuned_genes.cpp src/tuning/pattern_search.cpp
+                       src/tuning/actuator_genes.cpp
                        src/tuning/mf_genes.cpp src/tuning/rule_genes.cpp)
 target_link_libraries(rrr_tuning PUBLIC rrr_sim NLopt::nlopt Threads::Threads)
 # The MPI backend of the tuning's evaluator, when MPI is there (Debian: libopenmpi-dev).
@@ -164,6 +165,7 @@ endif()
 
 add_library(rrr_io
             src/io/actuator_config.cpp
+            src/io/actuator_tuning.cpp
             src/io/c_export.cpp
             src/io/config_check_names.cpp
             src/io/config_check_work.cpp

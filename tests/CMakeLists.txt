@@ -22,6 +22,7 @@ add_executable(rrr-tests
                app/test_tune_gains_by_type.cpp
                app/test_tune_infeasible.cpp
                app/test_tune_pareto.cpp
+               app/test_tune_per_actuator.cpp
                app/test_tune_problem.cpp
                cli/test_checks.cpp
                cli/test_cli.cpp

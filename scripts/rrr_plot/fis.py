@@ -10,24 +10,30 @@ import subprocess
 from .common import plt, save
 
 
-def picture(rrr_sim, result, name):
-    """`rrr-sim fis describe` of controller name in the run's config (fis_picture.hpp)."""
-    r = subprocess.run([rrr_sim, "fis", "describe", os.path.join(result, "config.yaml"),
-                        "--controller", name, "-o", "-"],
-                       check=True, capture_output=True, text=True)
+def picture(rrr_sim, result, name, actuator=None):
+    """`rrr-sim fis describe` of controller name in the run's config (fis_picture.hpp), of
+    actuator's file when it has one per actuator."""
+    command = [rrr_sim, "fis", "describe", os.path.join(result, "config.yaml"),
+               "--controller", name, "-o", "-"]
+    if actuator:
+        command += ["--actuator", str(actuator)]
+    r = subprocess.run(command, check=True, capture_output=True, text=True)
     return json.loads(r.stdout)
 
 
 def fis_figures(out, rrr_sim, result, config):
     """The first fuzzy_pd's surface and sets as `fis_surface` and `fis_sets`; each imported
-    (type: fis) controller's as `fis_surface_NAME` and `fis_sets_NAME`."""
+    (type: fis) controller's as `fis_surface_NAME` and `fis_sets_NAME`; one with a file per
+    actuator (`file` a list of three) each actuator's as `fis_surface_NAME_aN`, `fis_sets_NAME_aN`."""
     fuzzy = [c["name"] for c in config["controllers"] if c["type"] == "fuzzy_pd"][:1]
     for c in config["controllers"]:
         if c["type"] == "fis" or c["name"] in fuzzy:
-            p = picture(rrr_sim, result, c["name"])
-            tail = "" if c["type"] == "fuzzy_pd" else f"_{c['name']}"
-            surface(out, c["name"], p, f"fis_surface{tail}")
-            sets(out, c["name"], p, f"fis_sets{tail}")
+            for n in [1, 2, 3] if isinstance(c.get("file"), list) else [None]:
+                p = picture(rrr_sim, result, c["name"], n)
+                tail = ("" if c["type"] == "fuzzy_pd" else f"_{c['name']}") + (f"_a{n}" if n else "")
+                label = c["name"] + (f" (actuator {n})" if n else "")
+                surface(out, label, p, f"fis_surface{tail}")
+                sets(out, label, p, f"fis_sets{tail}")
 
 
 def surface(out, name, p, figure):

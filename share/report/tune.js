@@ -79,7 +79,9 @@
     const inX = P.inputs[0], inY = P.inputs[1] || P.inputs[0], out = P.outputs[0];
     const box = document.getElementById("surface_plot");
     const svg = el("svg", { width: S + m + 90, height: S + m + 10, role: "img" }, box);
-    label(svg, F.controller + "'s control surface", out.name + " over " + inX.name + " (across) and " + inY.name + " (up), " + n + " x " + n + " points; red above the middle of " + out.name + "'s range, blue below.");
+    // One FIS per actuator: the picture is of one actuator's file (fis_picture.hpp).
+    const whose = P.actuators ? " (actuator " + P.actuator + " of " + P.actuators + "; each actuator has its own file)" : "";
+    label(svg, F.controller + "'s control surface" + whose, out.name + " over " + inX.name + " (across) and " + inY.name + " (up), " + n + " x " + n + " points; red above the middle of " + out.name + "'s range, blue below.");
     const c = S / n, lo = out.range[0], hi = out.range[1];
     for (let i = 0; i < n; i++) for (let j = 0; j < n; j++)
       // the first input along x (outer index i), the second along y (inner j), upwards

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "rrr/app/run_controller.hpp"
+#include "rrr/io/actuator_tuning.hpp"
 #include "rrr/io/csv.hpp"
 #include "rrr/io/tuned_parameters.hpp"
 
@@ -18,6 +19,11 @@ TuneSubject tune_subject(const Assembly& a, std::shared_ptr<const Level1> level1
     s.l1 = level1_given ? *level1_given : level1(a, s.controller);
     s.reference = s.l1.pd_run;
     s.scaling = s.l1.scaling;
+    // One FIS per actuator: level 1's scaling of each file (one S for all when one file).
+    if (per_actuator_tuned(s.controller)) {
+      s.controller.other_scalings = s.l1.other_scalings;
+      if (s.controller.other_scalings.empty()) s.controller.other_scalings.assign(2, s.scaling);
+    }
   } else {
     // A fis_pid's scaling: auto follows its kp and kd through level 1, which its gains genes
     // change: the tune takes its scaling as numbers (a run's config.yaml holds level 1's).
@@ -31,7 +37,7 @@ TuneSubject tune_subject(const Assembly& a, std::shared_ptr<const Level1> level1
       throw std::runtime_error("the untuned run of '" + s.controller.name +
                                "' (the tune's reference) failed: " + s.reference.result.status);
   }
-  s.layout = gene_layout(a.config.tuning, s.controller, s.scaling);
+  s.layout = gene_layout(a.config.tuning, s.controller, s.scaling, s.controller.other_scalings);
   return s;
 }
 

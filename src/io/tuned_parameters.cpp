@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rrr/io/actuator_config.hpp"
+#include "rrr/io/actuator_tuning.hpp"
 #include "rrr/io/config_walker.hpp"
 #include "rrr/io/csv.hpp"
 
@@ -61,7 +63,8 @@ std::shared_ptr<const FisDescription> start_system(const ControllerConfig& c) {
 }
 
 GeneLayout gene_layout(const TuningConfig& t, const ControllerConfig& c,
-                       const FuzzyScaling& scaling) {
+                       const FuzzyScaling& scaling, const std::vector<FuzzyScaling>& others) {
+  if (per_actuator_tuned(c)) return actuator_gene_layout(t, c, scaling, others);
   GeneLayout l{genes_of(t, c), scaling, c.error, c.rate, {}, t.gain_octaves, nullptr, {}, {}};
   if (l.tunes_gains())
     for (const GainField& k : gain_fields(c.type)) l.gains.push_back({k.name, c.*k.value});
@@ -78,6 +81,7 @@ GeneLayout gene_layout(const TuningConfig& t, const ControllerConfig& c,
 
 ControllerConfig with_candidate(const ControllerConfig& c, const std::string& name,
                                 const Candidate& x) {
+  if (!x.actuators.empty()) return with_actuator_candidates(c, name, x);
   ControllerConfig k = c;
   k.name = name;
   if (level1_tuned(c.type)) {
@@ -159,15 +163,25 @@ void check_system_genes(Walker& w, const YAML::Node& root, const TuningConfig& t
     fail("tuning.integer",
          "milxpm (MATLAB's mixed-integer operators) is not available: integer genes are rounded "
          "real genes (round; docs/tuning.md)");
-  const std::shared_ptr<const FisDescription> d = start_system(c);
-  if (!mf || !d) return;
-  std::vector<SetRef> sets;
-  const std::string why = select_sets(*d, t.mf, sets, signal_aliases(c));
-  if (!why.empty())
-    fail(t.mf.empty() ? "tuning.genes" : "tuning.mf", why);
-  else if (mf_genes(*d, sets).empty())
-    fail(t.mf.empty() ? "tuning.genes" : "tuning.mf",
-         "the sets chosen have no parameter that can move (every width or slope is 0)");
+  if (!mf) return;
+  // Each actuator's file with the names of its sets (actuator_tuning.hpp: "aN." prefixes).
+  const bool each = per_actuator_tuned(c);
+  for (int i = 0; i < (each ? 3 : 1); ++i) {
+    const ControllerConfig a = each ? actuator_config(c, i) : c;
+    const std::shared_ptr<const FisDescription> d = start_system(a);
+    bool none = false;
+    const std::vector<std::string> names = each ? actuator_mf_names(t.mf, i, none) : t.mf;
+    if (!d || none) continue;
+    std::vector<SetRef> sets;
+    const std::string whose =
+        each ? "'" + a.file + "' (actuator " + std::to_string(i + 1) + "): " : "";
+    const std::string why = select_sets(*d, names, sets, signal_aliases(a));
+    if (!why.empty())
+      fail(t.mf.empty() ? "tuning.genes" : "tuning.mf", whose + why);
+    else if (mf_genes(*d, sets).empty())
+      fail(t.mf.empty() ? "tuning.genes" : "tuning.mf",
+           whose + "the sets chosen have no parameter that can move (every width or slope is 0)");
+  }
 }
 
 }  // namespace

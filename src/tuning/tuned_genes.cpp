@@ -57,6 +57,7 @@ bool GeneLayout::tunes(GeneGroup g) const {
 }
 
 size_t GeneLayout::count(GeneGroup g) const {
+  if (!actuators.empty()) return actuator_count(*this, g);
   if (!tunes(g)) return 0;
   switch (g) {
     case GeneGroup::Breakpoints:
@@ -76,6 +77,7 @@ size_t GeneLayout::count(GeneGroup g) const {
 }
 
 size_t GeneLayout::offset(GeneGroup g) const {
+  if (!actuators.empty()) return actuators.front().offset(g);
   size_t k = 0;
   for (const auto& [group, name] : EnumNames<GeneGroup>::table) {
     if (group == g) break;
@@ -91,6 +93,7 @@ size_t GeneLayout::dimension() const {
 }
 
 std::vector<std::string> GeneLayout::names() const {
+  if (!actuators.empty()) return actuator_names(*this);
   std::vector<std::string> n;
   if (tunes_breakpoints()) n = {"s1_error", "s2_error", "s1_rate", "s2_rate"};
   if (tunes_scaling()) n.insert(n.end(), {"g_se", "g_sce", "g_su"});
@@ -108,6 +111,7 @@ std::vector<std::string> GeneLayout::names() const {
 }
 
 Candidate GeneLayout::decode(const ga::Genes& x) const {
+  if (!actuators.empty()) return actuator_decode(*this, x);
   if (x.size() != dimension())
     throw std::logic_error("GeneLayout::decode: " + std::to_string(x.size()) + " genes, not " +
                            std::to_string(dimension()));
@@ -139,6 +143,7 @@ Candidate GeneLayout::decode(const ga::Genes& x) const {
 }
 
 ga::Genes GeneLayout::start() const {
+  if (!actuators.empty()) return actuator_start(*this);
   ga::Genes x;
   if (tunes_breakpoints()) x = {error.s1, error.s2, rate.s1, rate.s2};
   x.resize(dimension(), 0.0);  // every log-scaled gene and `mf` gene at its reference
@@ -153,6 +158,7 @@ ga::Genes GeneLayout::start() const {
 }
 
 ga::Problem GeneLayout::search_space(int bits) const {
+  if (!actuators.empty()) return actuator_search_space(*this, bits);
   const double delta = bits > 0 ? std::ldexp(1.0, -bits) : 1e-3;
   const size_t n = dimension();
   ga::Problem p;

@@ -51,8 +51,10 @@ std::shared_ptr<const FisDescription> start_system(const ControllerConfig& c);
 /// `scaling` (g = 0), c's breakpoints, the gains of gain_fields at c's values when `gains` is
 /// tuned, G; the start system with the `mf` genes of tuning.mf's sets and the rule genes
 /// when those are tuned (a tuning.mf naming no set: ConfigError; the load refuses it first).
+/// A controller with one FIS per actuator (actuator_tuning.hpp) has each actuator's genes,
+/// actuators 2 and 3's at the references `others` (empty: their configured scaling).
 GeneLayout gene_layout(const TuningConfig& t, const ControllerConfig& c,
-                       const FuzzyScaling& scaling);
+                       const FuzzyScaling& scaling, const std::vector<FuzzyScaling>& others = {});
 
 /// c with the candidate's parameters, named `name`: a fuzzy controller's scaling (and a fuzzy
 /// PD's breakpoints; an imported controller keeps its file's sets), every gain of the layout.

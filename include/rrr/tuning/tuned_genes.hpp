@@ -83,6 +83,9 @@ struct Candidate {
   /// The start system with the candidate's sets, consequents and weights; null when the
   /// layout tunes none of them.
   std::shared_ptr<const FisDescription> system = nullptr;
+  /// One FIS per actuator (model.md 5c): each actuator's candidate (the fields above are
+  /// actuator 1's); empty for a controller with one file and one scaling.
+  std::vector<Candidate> actuators{};
 };
 
 /// A gain the `gains` group tunes: its key (kp, kd, ki) and its reference K_ref (the
@@ -105,6 +108,10 @@ struct GeneLayout {
   std::shared_ptr<const FisDescription> system = nullptr;
   std::vector<MfGene> mf{};
   std::vector<RuleGene> rules{};
+  /// One FIS per actuator (model.md 5c, actuator_genes.cpp): each actuator's layout, laid out
+  /// one after another (actuator 1's first, with the controller's gains; the others without),
+  /// the genes named a1_..., a2_..., a3_...; empty: the fields above are the layout.
+  std::vector<GeneLayout> actuators{};
 
   bool tunes(GeneGroup g) const;
   bool tunes_breakpoints() const { return tunes(GeneGroup::Breakpoints); }
@@ -136,6 +143,18 @@ struct GeneLayout {
   /// the GA's random draws go (ga::Problem::creation_centre).
   ga::Problem search_space(int bits) const;
 };
+
+/// The per-actuator layout's counterparts of GeneLayout's members (actuator_genes.cpp): the
+/// genes of l.actuators one after another. count and dimension sum over the actuators, offset
+/// is within actuator 1's genes (which come first), names are prefixed "a<i>_" (the gains'
+/// are not: they are the controller's), decode gives each actuator's candidate in
+/// Candidate::actuators (actuator 1's also in the candidate's own fields), the search space
+/// joins the actuators' bounds, constraints and unit-box maps.
+size_t actuator_count(const GeneLayout& l, GeneGroup g);
+std::vector<std::string> actuator_names(const GeneLayout& l);
+Candidate actuator_decode(const GeneLayout& l, const ga::Genes& x);
+ga::Genes actuator_start(const GeneLayout& l);
+ga::Problem actuator_search_space(const GeneLayout& l, int bits);
 
 /// S_ref 2^g for each factor (g = 0: exactly the reference; g = 1: exactly twice).
 FuzzyScaling scaled(const FuzzyScaling& level1, double g_se, double g_sce, double g_su);

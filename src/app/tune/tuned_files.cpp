@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rrr/app/tune/tuned_files.hpp"
 
+#include "rrr/io/actuator_config.hpp"
 #include "rrr/io/fis_export.hpp"
 #include "rrr/io/fis_import.hpp"
 #include "rrr/io/output_files.hpp"
@@ -15,9 +16,23 @@ constexpr int kDefaultFllResolution = 100;
 
 }  // namespace
 
-std::string tuned_system_name(const ControllerConfig& c) {
-  return c.type == ControllerType::Fis && is_fll_path(c.file) ? "tuned.fll" : "tuned.fis";
+std::string tuned_system_name(const ControllerConfig& c, int actuator) {
+  const std::string stem = actuator > 0 ? "tuned." + std::to_string(actuator) : "tuned";
+  return stem + (c.type == ControllerType::Fis && is_fll_path(c.file) ? ".fll" : ".fis");
 }
+
+namespace {
+
+/// Writes the system d as dir/file in the file's format (numbers in full precision: it reads
+/// back as the same system).
+void write_system(const std::string& dir, const std::string& file, const FisDescription& d) {
+  write_file_atomically(dir + "/" + file,
+                        is_fll_path(file)
+                            ? fll_text(d, d.resolution > 0 ? d.resolution : kDefaultFllResolution)
+                            : fis_text(d));
+}
+
+}  // namespace
 
 void write_tuned(const std::string& dir, const Config& config, const ga::Problem& space,
                  const std::string& controller, const GeneLayout& layout, const ga::Genes& x) {
@@ -30,16 +45,24 @@ void write_tuned(const std::string& dir, const Config& config, const ga::Problem
     if (own.name != controller) continue;
     const Candidate best = layout.decode(x);
     ControllerConfig candidate = with_candidate(own, name, best);
-    if (best.system) {
-      // The system first, so that tuned.yaml never names a file not yet there; its path
-      // relative to tuned.yaml, so that the folder can move. Numbers in full precision: it
-      // reads back as the same system.
+    // The systems first, so that tuned.yaml never names a file not yet there; their paths
+    // relative to tuned.yaml, so that the folder can move. One FIS per actuator (model.md
+    // "Round-4 decisions"): tuned.1.fis, tuned.2.fis, tuned.3.fis, each in its source's format.
+    if (!best.actuators.empty() && has_actuator_files(candidate)) {
+      bool tuned_system = false;
+      for (const Candidate& a : best.actuators) tuned_system = tuned_system || a.system;
+      for (int i = 0; tuned_system && i < 3; ++i) {
+        const ControllerConfig source = actuator_config(own, has_actuator_files(own) ? i : 0);
+        const std::string file = tuned_system_name(source, i + 1);
+        write_system(dir, file, *actuator_config(candidate, i).fis);
+        if (i == 0)
+          candidate.file = file;
+        else
+          candidate.other_files[size_t(i - 1)].file = file;
+      }
+    } else if (best.system) {
       const std::string file = tuned_system_name(own);
-      const FisDescription& d = *best.system;
-      write_file_atomically(
-          dir + "/" + file,
-          file == "tuned.fll" ? fll_text(d, d.resolution > 0 ? d.resolution : kDefaultFllResolution)
-                              : fis_text(d));
+      write_system(dir, file, *best.system);
       candidate.file = file;
     }
     if (level1_tuned(own.type))

@@ -14,8 +14,9 @@
 namespace rrr {
 
 /// The file name of the tuned system beside tuned.yaml for a controller c: tuned.fll when c
-/// reads a .fll, else tuned.fis (MATLAB's format; also the fuzzy PD's).
-std::string tuned_system_name(const ControllerConfig& c);
+/// reads a .fll, else tuned.fis (MATLAB's format; also the fuzzy PD's); actuator N's
+/// (1, 2, 3) of a controller with one FIS per actuator: tuned.N.fis (tuned.N.fll).
+std::string tuned_system_name(const ControllerConfig& c, int actuator = 0);
 
 /// Writes dir/tuned.yaml (and the tuned system) for the genes x of `layout`: the config with
 /// `controller` replaced by its tuned copy `<name>_tuned` (beside it for a controller without
