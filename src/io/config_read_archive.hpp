@@ -121,7 +121,8 @@ class ReadArchive {
       std::string list;
       for (const auto& key : keys.keys) list += (list.empty() ? "" : ", ") + key;
       s_.walker().fail(n, s_.join(k), Fault::Structure,
-                       "must be 'auto', {" + list + "} or a list of three (got " + show(n) + ")");
+                       "must be 'auto' or {" + list +
+                           "}, or a list of three, one per actuator (got " + show(n) + ")");
     }
     read(s_.walker(), n && n.IsMap() ? n : YAML::Node(), s_.join(k), one(first));
   }
