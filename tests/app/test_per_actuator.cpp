@@ -44,7 +44,7 @@ std::string trajectory_text(const rrr::Config& c) {
   std::string text;
   rrr::StringSink out(text);
   rrr::write_trajectory_csv(out, r.result);
-  rrr::write_torques_csv(out, r.result, true);
+  rrr::write_torques_csv(out, r.result, rrr::fuzzy_columns(a.config, "mine"));
   return text;
 }
 
