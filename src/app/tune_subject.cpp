@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "rrr/app/run_controller.hpp"
+#include "rrr/io/actuator_tuning.hpp"
 #include "rrr/io/csv.hpp"
 #include "rrr/io/tuned_parameters.hpp"
 
@@ -35,6 +36,12 @@ TuneSubject tune_subject(const Assembly& a, std::shared_ptr<const Level1> level1
     s.reference = s.l1.pd_run;
     s.level1_reference = scaling_reference_level1(a.config.tuning, s.controller);
     s.scaling = s.level1_reference ? s.l1.scaling : s.controller.scaling;
+    // One FIS per actuator: each file's S_ref, level 1's of each file or the configured list
+    // (one S for all when one scaling is given).
+    if (per_actuator_tuned(s.controller)) {
+      if (s.level1_reference) s.controller.other_scalings = s.l1.other_scalings;
+      if (s.controller.other_scalings.empty()) s.controller.other_scalings.assign(2, s.scaling);
+    }
   } else {
     s.scaling = s.controller.scaling;  // a fis_pid's inputs' (the others have none)
     // A fis_pid's scaling: auto follows its kp and kd through level 1, which its gains genes
@@ -49,7 +56,7 @@ TuneSubject tune_subject(const Assembly& a, std::shared_ptr<const Level1> level1
       throw std::runtime_error("the untuned run of '" + s.controller.name +
                                "' (the tune's reference) failed: " + s.reference.result.status);
   }
-  s.layout = gene_layout(a.config.tuning, s.controller, s.scaling);
+  s.layout = gene_layout(a.config.tuning, s.controller, s.scaling, s.controller.other_scalings);
   return s;
 }
 
