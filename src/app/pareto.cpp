@@ -255,9 +255,10 @@ TuneOutcome tune_pareto(const Config& config, const TuneOptions& opt, int points
   double uniform_peak = tau_star;
   if (has_level1) {
     const bool imported = fuzzy.type == ControllerType::Fis;
-    const ControllerConfig uniform = fuzzy_pd_with(fuzzy, "fuzzy_pd_uniform", l1->scaling,
-                                                   imported ? fuzzy.error : kUniformBreakpoints,
-                                                   imported ? fuzzy.rate : kUniformBreakpoints);
+    // One FIS per actuator: each file at its own level-1 scaling.
+    const ControllerConfig uniform = l1->applied_to(fuzzy_pd_with(
+        fuzzy, "fuzzy_pd_uniform", l1->scaling, imported ? fuzzy.error : kUniformBreakpoints,
+        imported ? fuzzy.rate : kUniformBreakpoints));
     uniform_peak = run_controller(a, uniform, nullptr, false).result.metrics.max_abs_tau_all;
   }
   // model.md's range, from the uniform fuzzy PD's peak up; or, where no bound in it binds

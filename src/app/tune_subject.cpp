@@ -72,20 +72,26 @@ std::vector<ControllerRun> comparison_rows(const Assembly& a, const TuneSubject&
   // controller: itself) at level 1's scaling.
   const ControllerConfig& k = s.controller;
   std::vector<ControllerConfig> shown;
+  // One FIS per actuator: each file at its own level-1 scaling (applied_to).
   if (k.type == ControllerType::Fis) {
-    shown.push_back(fuzzy_pd_with(k, k.name + "_level1", s.l1.scaling, k.error, k.rate));
+    shown.push_back(
+        s.l1.applied_to(fuzzy_pd_with(k, k.name + "_level1", s.l1.scaling, k.error, k.rate)));
   } else {
-    shown.push_back(fuzzy_pd_with(k, "fuzzy_pd_uniform", s.l1.scaling, kUniformBreakpoints,
-                                  kUniformBreakpoints));
-    shown.push_back(fuzzy_pd_with(k, "fuzzy_pd_paper", s.l1.scaling, kTable3Error, kTable3Rate));
+    shown.push_back(s.l1.applied_to(fuzzy_pd_with(k, "fuzzy_pd_uniform", s.l1.scaling,
+                                                  kUniformBreakpoints, kUniformBreakpoints)));
+    shown.push_back(s.l1.applied_to(
+        fuzzy_pd_with(k, "fuzzy_pd_paper", s.l1.scaling, kTable3Error, kTable3Rate)));
   }
   // The untuned controller, where the tune starts from it (interface.md round 4): S_ref, its
   // own breakpoints (the paper's tune of the breakpoints starts from random draws), unless a
   // row above is that controller already.
   const ControllerConfig untuned = fuzzy_pd_with(k, k.name, s.scaling, k.error, k.rate);
   const bool listed = std::any_of(shown.begin(), shown.end(), [&](const ControllerConfig& r) {
-    return same_scaling(r.scaling, untuned.scaling) && same_breakpoints(r.error, untuned.error) &&
-           same_breakpoints(r.rate, untuned.rate);
+    bool same_others = r.other_scalings.size() == untuned.other_scalings.size();
+    for (size_t i = 0; same_others && i < r.other_scalings.size(); ++i)
+      same_others = same_scaling(r.other_scalings[i], untuned.other_scalings[i]);
+    return same_scaling(r.scaling, untuned.scaling) && same_others &&
+           same_breakpoints(r.error, untuned.error) && same_breakpoints(r.rate, untuned.rate);
   });
   if (!s.layout.tunes_breakpoints() && !listed) shown.push_back(untuned);
   for (const ControllerConfig& r : shown) rows.push_back(run_controller(a, r, nullptr, false));

@@ -115,11 +115,19 @@ std::string law_text(const CExportLaw& law, const std::string& name, bool tau) {
            "No torque entry: the integral and its anti-windup (hold it while the unlimited "
            "torque exceeds the limit and the integrand pushes it further) are the caller's; "
            "add the term to S_u u.";
+  // A FIS reading the integral: z is the caller's state, held as model.md 5c says.
+  const std::string integral_input =
+      law.inputs.reads(FisSignal::Integral)
+          ? " The integral z and its anti-windup are the caller's: hold z while S_i z sits at "
+            "its input's range edge and e pushes it further out, or while the unlimited torque "
+            "exceeds the limit and e pushes it further."
+          : "";
   if (!law.schedule)
     return "Torque: tau = S_u u, " + su + limit +
            (tau ? name + "_tau(e, de) is that controller."
                 : "No torque entry (one is written for the inputs (e, de) alone): apply "
-                  "S_u to u at the inputs above.");
+                  "S_u to u at the inputs above." +
+                      integral_input);
   const GainSchedule& g = *law.schedule;
   std::string s = "Gain schedule (rrr-sim's fis_pid): ";
   const struct {

@@ -135,9 +135,8 @@ void release_temporary(const std::string& tmp) {
   }
 }
 
-/// fsync, retried when a signal interrupts it (EINTR: a stop request arriving while a file
-/// is synced must not make a good file "cannot write"; found under ThreadSanitizer, whose
-/// signal delivery interrupts system calls that plain runs rarely see interrupted).
+}  // namespace
+
 bool sync_descriptor(int fd) {
   int r;
   do r = ::fsync(fd);
@@ -145,13 +144,9 @@ bool sync_descriptor(int fd) {
   return r == 0;
 }
 
-/// close, whose EINTR on Linux still closes the descriptor (close(2): retrying could close
-/// another thread's new descriptor), so it counts as closed.
 bool close_descriptor(int fd) {
   return ::close(fd) == 0 || errno == EINTR;
 }
-
-}  // namespace
 
 /// Streams write's text to the temporary name of path, flushed to the disk (fsync) and closed
 /// with its error checked: a full disk or an NFS quota often reports only at fsync or close,
@@ -250,7 +245,7 @@ void write_output_file(const std::string& path, const std::string& content) {
     sink.append(content);
     const bool written = sink.flush();
     const int write_errno = sink.error();
-    const bool closed = ::close(fd) == 0;
+    const bool closed = close_descriptor(fd);
     const int close_errno = errno;
     if (!written || !closed)
       throw OutputError(path + ": cannot write (" +

@@ -222,6 +222,13 @@ void check_tuned_genes(Walker& w, const YAML::Node& root, const TuningConfig& t,
                       " by default, but " + why + "; set tuning.genes");
     }
     check_system_genes(w, root, t, c, genes);
+    // A fuzzy_pd's genes are one system's (its breakpoints move the sets of all three
+    // actuators): a scaling per actuator would leave two of them untuned.
+    if (c.type == ControllerType::FuzzyPd && !c.other_scalings.empty())
+      fail("tuning.controller", "'" + c.name +
+                                    "' has a scaling per actuator, which a fuzzy_pd's tune "
+                                    "cannot keep (its genes are one system's): give it one "
+                                    "scaling, or tune a type: fis listing its files");
     // The grid k 2^-bits holds 2^bits - 1 points inside (0, 1); 0 < S1 < S2 < 1 needs two, so
     // one bit leaves a search space without a single feasible point (the GA could never start).
     const GeneLayout layout{genes, {}, {}, {}, {}, t.gain_octaves, nullptr, {}, {}};

@@ -147,3 +147,24 @@ TEST_CASE("The tune's input files: the config, CSV trajectories and torques, .fi
     CHECK((a == b) == (line != 3));  // the torques' line alone
   CHECK_THROWS_WITH(input_hashes({d + "/missing.csv"}), Catch::Contains(d + "/missing.csv"));
 }
+
+TEST_CASE("The tune's input files hold a fis_pid's schedule and every actuator's file",
+          "[tuning][resume]") {
+  const std::string d = tmp("list_schedule");
+  const std::string configs = std::string(RRR_SOURCE_DIR) + "/configs/";
+  for (const char* f :
+       {"baseline_gains.fis", "per_actuator_1.fis", "per_actuator_2.fis", "per_actuator_3.fis"})
+    fs::copy_file(configs + f, d + "/" + f);
+  spit(d + "/c.yaml",
+       "controllers:\n"
+       "  - {name: s, type: fis_pid, file: baseline_gains.fis, kp: 80, kd: 8,"
+       " schedule: {kp: dKp, kd: dKd}, scaling: {se: 10, sce: 1}}\n"
+       "  - {name: j, type: fis, file: [per_actuator_1.fis, per_actuator_2.fis,"
+       " per_actuator_3.fis], scaling: {se: 10, sce: 1, su: 2}}\n"
+       "tuning:\n  controller: s\n  genes: scaling\n");
+  const Config c = load_config_file(d + "/c.yaml", {});
+  const std::vector<std::string> expected = {d + "/c.yaml", d + "/baseline_gains.fis",
+                                             d + "/per_actuator_1.fis", d + "/per_actuator_2.fis",
+                                             d + "/per_actuator_3.fis"};
+  CHECK(tune_input_files(c, {d + "/c.yaml"}) == expected);
+}

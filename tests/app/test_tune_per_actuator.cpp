@@ -77,3 +77,47 @@ TEST_CASE("A tune of three files tunes each file's genes and writes tuned.1..3 t
   CHECK(a[1] == b[1]);  // max_e_xy
   CHECK(a[9] == b[9]);  // max |tau|
 }
+
+TEST_CASE(
+    "A tune of three files at a configured scaling list shows each file's level 1 and the "
+    "untuned list",
+    "[per_actuator][tuning]") {
+  // Its `joints_level1` row is the three files each at its own level-1 scaling (a run with
+  // scaling: auto), its `joints` row the configured list (a run of it), not a mix of the two.
+  const std::string dir = scratch_path("per_actuator", "configured");
+  fs::remove_all(dir);
+  const std::string config = std::string(RRR_SOURCE_DIR) + "/configs/per_actuator.yaml";
+  const std::string list =
+      " --set 'controllers.1.scaling=[{se: 12, sce: 1, su: 2}, {se: 20, sce: 2, su: 2},"
+      " {se: 8, sce: 1, su: 2}]'";
+  const std::string shorter = " --set trajectory.duration=0.2";
+  const Outcome t = rrr_sim("tune -q " + config + " -o " + dir + "/t" + shorter + list +
+                            " --set tuning.population=4 --set tuning.generations=1");
+  INFO(t.err);
+  REQUIRE(t.status == 0);
+  const Outcome auto_run = rrr_sim("run -q " + config + " -o " + dir + "/auto" + shorter);
+  const Outcome list_run = rrr_sim("run -q " + config + " -o " + dir + "/list" + shorter + list);
+  REQUIRE(auto_run.status == 0);
+  REQUIRE(list_run.status == 0);
+  const std::vector<std::string> level1 = summary_row(dir + "/t/summary.csv", "joints_level1"),
+                                 untuned = summary_row(dir + "/t/summary.csv", "joints"),
+                                 at_auto = summary_row(dir + "/auto/summary.csv", "joints"),
+                                 at_list = summary_row(dir + "/list/summary.csv", "joints");
+  CHECK(level1[1] == at_auto[1]);  // max_e_xy
+  CHECK(level1[9] == at_auto[9]);  // max |tau|
+  CHECK(untuned[1] == at_list[1]);
+  CHECK(untuned[9] == at_list[9]);
+}
+
+TEST_CASE("A fuzzy_pd with a scaling per actuator is not tuned: exit 2, nothing written",
+          "[per_actuator][tuning]") {
+  const std::string dir = scratch_path("per_actuator", "fuzzy_pd_list");
+  fs::remove_all(dir);
+  const Outcome t =
+      rrr_sim("tune -q -o " + dir +
+              " --set 'controllers.1.scaling=[{se: 10, sce: 1, su: 2}, {se: 12, sce: 1, su: 2},"
+              " {se: 8, sce: 1, su: 2}]'");
+  CHECK(t.status == 2);
+  CHECK_THAT(t.err, Catch::Contains("tuning.controller") && Catch::Contains("per actuator"));
+  CHECK_FALSE(fs::exists(dir));
+}

@@ -5,6 +5,7 @@
 // schedule is test_c_export_schedule.cpp's.
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -95,22 +96,28 @@ TEST_CASE("fis export writes a three-input FIS and a schedule's FIS whole", "[cl
     }
 }
 
-TEST_CASE("fis export --format c of a fuzzy PD + I or a parallel fuzzy PID writes no NAME_tau",
+TEST_CASE("fis export --format c of a controller with an integral writes no NAME_tau",
           "[cli][c_export][integral]") {
-  // Their integral's state (and its anti-windup) is the caller's: a NAME_tau(e, de) would be
-  // the controller without its integral. The header says how the term adds to S_u u.
+  // A fuzzy PD + I, a parallel fuzzy PID, a FIS reading the integral: the integral's state
+  // (and its anti-windup) is the caller's, a NAME_tau(e, de) would be the controller without
+  // it. The header says how the term enters.
   struct Case {
     std::string name, controller, term;
   };
   const std::vector<Case> cases = {
       {"plain", "{name: plain, type: fuzzy_pd, scaling: {se: 10, sce: 1, su: 2}}", ""},
       {"pdi", "{name: pdi, type: fuzzy_pd, scaling: {se: 10, sce: 1, su: 2}, ki: 2}",
-       "tau = S_u u + K_I z, K_I = 2 N m/(rad s)"},
+       "tau = S_u u + K_I z, K_I = 2.0 N m/(rad s)"},
       {"fpar", "{name: fpar, type: fuzzy_pd, scaling: {se: 10, sce: 1, su: 2}, c0: 20}",
-       "tau = S_u u + C_0 v, C_0 = 20 N m/s"}};
+       "tau = S_u u + C_0 v, C_0 = 20.0 N m/s"},
+      {"pid3", "{name: pid3, type: fis, file: " + data("three_inputs.fis") + "}",
+       "The integral z and its anti-windup are the caller's"}};
   for (const Case& c : cases) {
     INFO(c.name);
-    const std::string out = test::scratch_path("fis-export-inputs", c.name + ".c");
+    // DIR/NAME.c, NAME a C identifier.
+    const std::string dir = test::scratch_path("fis-export-inputs", "c");
+    std::filesystem::create_directories(dir);
+    const std::string out = dir + "/" + c.name + ".c";
     const Outcome o =
         rrr_sim("fis export " + config(c.name, c.controller) + " --format c -o " + out);
     REQUIRE(o.status == 0);

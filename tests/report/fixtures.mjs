@@ -90,7 +90,10 @@ before(async () => {
   const SHORT = ["--set", "trajectory.duration=1.0", "--set", "simulation.output_dt=2e-3",
     "--population", "10", "--generations", "2", "--threads", "1", "--set", "tuning.hybrid=none"];
   folders.tuneMf = path.join(SCRATCH, "tune-mf");
-  rrr(["tune", "-q", ...SHORT, "--set", "tuning.genes=mf", "-o", folders.tuneMf]);
+  // scaling: auto: the sets are tuned at level 1's scaling (S_ref), as the paper's tune, where
+  // the default config's Table 2 scaling leaves no candidate of this short case feasible.
+  rrr(["tune", "-q", ...SHORT, "--set", "tuning.genes=mf", "--set", "controllers.1.scaling=auto",
+    "-o", folders.tuneMf]);
   rrr(["report", folders.tuneMf]);
   folders.tuneRules = path.join(SCRATCH, "tune-rules");
   rrr(["tune", "-q", "configs/rules_middle.yaml", ...SHORT, "-o", folders.tuneRules]);

@@ -19,6 +19,14 @@ struct Level1 {
   /// Actuators 2 and 3's, each from its own file's ranges, when the controller has a file per
   /// actuator (model.md 5c); empty otherwise.
   std::vector<FuzzyScaling> other_scalings;
+  /// c at this level 1's scaling: actuator 1's S, and each file's own when c lists files (one
+  /// S for all three otherwise), model.md 5c "Level 1 for any FIS".
+  ControllerConfig applied_to(ControllerConfig c) const {
+    c.scaling = scaling;
+    c.other_scalings = other_scalings;
+    c.scaling_auto = false;
+    return c;
+  }
 };
 
 /// Throws std::runtime_error "<what>: the PD run (kp = .., kd = ..) failed: <status>" if the PD

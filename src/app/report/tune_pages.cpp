@@ -150,10 +150,15 @@ PageParts tune_page(const std::string& dir) {
   // Level 1's scaling, as the tune derived it (its PD run: kp and kd are tuned.yaml's).
   const bool own_scaling = !level1_tuned(f.tuned.type) ||
                            genes_of(f.config.tuning, f.tuned) == GeneGroups{GeneGroup::Breakpoints};
-  const FuzzyScaling scaling = own_scaling ? f.tuned.scaling : level1(a, source, "report").scaling;
+  // One FIS per actuator: each file's own level-1 scaling (level1's other_scalings).
+  Level1 l1;
+  l1.scaling = f.tuned.scaling;
+  l1.other_scalings = f.tuned.other_scalings;
+  if (!own_scaling) l1 = level1(a, source, "report");
+  const FuzzyScaling& scaling = l1.scaling;
   // The untuned row (where the tune starts from it): the kept controller at S_ref.
-  const FuzzyScaling s_ref =
-      scaling_reference_level1(f.config.tuning, source) ? scaling : source.scaling;
+  const bool s_ref_level1 = scaling_reference_level1(f.config.tuning, source);
+  const FuzzyScaling s_ref = s_ref_level1 ? scaling : source.scaling;
   for (const auto& row : f.summary.rows) {
     const std::string& n = row[size_t(name)];
     const Scenario* s = scenario_of(a, n);
@@ -164,19 +169,22 @@ PageParts tune_page(const std::string& dir) {
         if (c.name == base) return c;
       throw ConfigError({dir + "/summary.csv: no controller '" + base + "' in tuned.yaml"});
     };
-    const ControllerConfig k =
+    const bool untuned_row = kept && base == kept->name;
+    ControllerConfig k =
         !level1_tuned(f.tuned.type) ? named()
-        : kept && base == kept->name
-            ? fuzzy_pd_with(source, base, s_ref, source.error, source.rate)
-            : tune_row_controller(base == f.tuned.name ? f.tuned : source, scaling, base);
+        : untuned_row               ? fuzzy_pd_with(source, base, s_ref, source.error, source.rate)
+                      : tune_row_controller(base == f.tuned.name ? f.tuned : source, scaling, base);
+    // Level 1's rows (and the untuned one at level 1's S_ref) take each file's own scaling.
+    const bool level1_row = base != f.tuned.name && (!untuned_row || s_ref_level1);
+    if (level1_tuned(f.tuned.type) && level1_row) k.other_scalings = l1.other_scalings;
     p.runs.push_back(view_from_result(run_controller(a, k, s), s ? s->plant : a.nominal().plant));
   }
   p.simulated = true;
   if (std::isfinite(f.bound) && f.bound > 0.0)
     p.bounds.push_back(bound_json("the tune's torque bound", f.bound));
   p.extra = ",\"tune\":{\"history\":" + history_json(f) + ",\"fis\":" +
-            (level1_tuned(f.tuned.type) ? controller_json(f.tuned) : std::string("null")) +
-            (level1_tuned(f.tuned.type) ? start_json(dir, f.tuned) : std::string()) + "}";
+            (has_scaling(f.tuned.type) ? controller_json(f.tuned) : std::string("null")) +
+            (has_scaling(f.tuned.type) ? start_json(dir, f.tuned) : std::string()) + "}";
   return p;
 }
 

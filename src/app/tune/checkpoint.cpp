@@ -192,7 +192,8 @@ std::vector<std::string> tune_input_files(const Config& config, std::vector<std:
   for (const ScenarioConfig& s : config.tuning.scenarios) extra.push_back(s.trajectory.file);
   for (const ControllerConfig& c : config.controllers) {
     extra.push_back(c.torque.file);
-    if (c.type == ControllerType::Fis) extra.push_back(c.file);
+    // Every file a controller reads: a fis's system, a fis_pid's schedule.
+    if (c.type == ControllerType::Fis || c.type == ControllerType::FisPid) extra.push_back(c.file);
     for (const ControllerConfig::ActuatorFile& f : c.other_files) extra.push_back(f.file);
   }
   std::vector<std::string> out;

@@ -102,6 +102,7 @@ void HistoryFile::resume(const HistoryMark& mark) {
   while (ok && mark_.bytes < mark.bytes) {
     const size_t want = size_t(std::min<uint64_t>(buf.size(), mark.bytes - mark_.bytes));
     const ssize_t got = ::read(fd, &buf[0], want);
+    if (got < 0 && errno == EINTR) continue;
     if (got <= 0) {
       ok = false;
       break;
@@ -119,7 +120,7 @@ void HistoryFile::resume(const HistoryMark& mark) {
     fail("does not match the checkpoint (changed since it was written)");
   }
   // Only a file proven to be this search's is cut back.
-  const bool cut = ::ftruncate(fd, off_t(mark.bytes)) == 0 && ::fsync(fd) == 0;
+  const bool cut = ::ftruncate(fd, off_t(mark.bytes)) == 0 && sync_descriptor(fd);
   const std::string why = errno_text();
   ::close(fd);
   if (!cut) fail("cannot cut back to the checkpoint's generation (" + why + ")");
@@ -135,9 +136,9 @@ void HistoryFile::append(const std::string& rows) {
     if (n <= 0) break;
     done += size_t(n);
   }
-  const bool synced = done == rows.size() && ::fsync(fd) == 0;
+  const bool synced = done == rows.size() && sync_descriptor(fd);
   const std::string why = errno_text();
-  const bool closed = ::close(fd) == 0;
+  const bool closed = close_descriptor(fd);
   if (!synced || !closed) throw OutputError(path_ + ": cannot append (" + why + ")");
   count(rows);
 }
