@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "interrupt.hpp"
 
-#include <signal.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -34,13 +33,7 @@ const std::atomic<bool>& interrupt_flag() {
   static const bool installed = [] {
     // SIGUSR1: what mpirun and Slurm (`scancel --signal=USR1`, `sbatch --signal`) forward to
     // every rank, where SIGINT/SIGTERM under mpirun are followed by SIGKILL within a second.
-    // sigaction with SA_RESTART, not std::signal, whose flags are the C library's (or a
-    // sanitizer's) choice: an interrupted read, write or fsync resumes instead of failing.
-    struct sigaction action {};
-    action.sa_handler = request_stop;
-    action.sa_flags = SA_RESTART;
-    sigemptyset(&action.sa_mask);
-    for (const int s : {SIGINT, SIGTERM, SIGUSR1}) ::sigaction(s, &action, nullptr);
+    for (const int s : {SIGINT, SIGTERM, SIGUSR1}) std::signal(s, request_stop);
     return true;
   }();
   (void)installed;

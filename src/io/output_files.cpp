@@ -155,7 +155,10 @@ std::string write_temporary(const std::string& path, const TextWriter& write) {
   declare_output(path);  // in the manifest before it exists (output_folder.hpp)
   const std::string tmp = temporary_name(path);
   hold_temporary(tmp);
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  // A signal may interrupt the open (a slow device, a FIFO): tried again, as fsync is.
+  int fd;
+  do fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  while (fd < 0 && errno == EINTR);
   if (fd < 0) {
     const std::string why = errno_text();
     release_temporary(tmp);

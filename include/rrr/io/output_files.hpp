@@ -67,8 +67,9 @@ void remove_live_temporaries() noexcept;
 void sync_folder(const std::string& path);
 
 /// fsync, retried when a signal interrupts it (EINTR: a stop request arriving while a file is
-/// synced must not make a good file "cannot write"; found under ThreadSanitizer, and the
-/// Python interpreter's own handlers do not restart system calls).
+/// synced must not make a good file "cannot write"; found under ThreadSanitizer, whose
+/// signal() installs handlers that do not restart system calls, as the Python interpreter's
+/// own handlers do not).
 bool sync_descriptor(int fd);
 /// close, whose EINTR on Linux still closes the descriptor (close(2): retrying could close
 /// another thread's new descriptor), so it counts as closed.

@@ -127,7 +127,9 @@ void HistoryFile::resume(const HistoryMark& mark) {
 }
 
 void HistoryFile::append(const std::string& rows) {
-  const int fd = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC | O_NOFOLLOW);
+  int fd;  // an interrupted open tried again, as the atomic writer's
+  do fd = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC | O_NOFOLLOW);
+  while (fd < 0 && errno == EINTR);
   if (fd < 0) throw OutputError(path_ + ": cannot append (" + errno_text() + ")");
   size_t done = 0;
   while (done < rows.size()) {
