@@ -144,6 +144,13 @@ bool sync_descriptor(int fd) {
   return r == 0;
 }
 
+int open_descriptor(const std::string& path, int flags, unsigned mode) {
+  int fd;
+  do fd = ::open(path.c_str(), flags, mode);
+  while (fd < 0 && errno == EINTR);
+  return fd;
+}
+
 bool close_descriptor(int fd) {
   return ::close(fd) == 0 || errno == EINTR;
 }
@@ -155,10 +162,7 @@ std::string write_temporary(const std::string& path, const TextWriter& write) {
   declare_output(path);  // in the manifest before it exists (output_folder.hpp)
   const std::string tmp = temporary_name(path);
   hold_temporary(tmp);
-  // A signal may interrupt the open (a slow device, a FIFO): tried again, as fsync is.
-  int fd;
-  do fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  while (fd < 0 && errno == EINTR);
+  const int fd = open_descriptor(tmp, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   if (fd < 0) {
     const std::string why = errno_text();
     release_temporary(tmp);

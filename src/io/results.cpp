@@ -138,9 +138,7 @@ FuzzyColumns fuzzy_columns(const Config& resolved, const std::string& run_name) 
   for (const auto& k : resolved.controllers) {
     if (k.name != run_name.substr(0, run_name.find('@'))) continue;
     switch (k.type) {
-      case ControllerType::FuzzyPd:
-        columns = kFuzzyPdColumns;
-        break;
+      case ControllerType::FuzzyPd:  // its inputs by default: the paper's nine columns
       case ControllerType::Fis: {
         const FisInputs in = fis_inputs(k);
         columns = {true,

@@ -71,6 +71,8 @@ void sync_folder(const std::string& path);
 /// signal() installs handlers that do not restart system calls, as the Python interpreter's
 /// own handlers do not).
 bool sync_descriptor(int fd);
+/// open, retried when a signal interrupts it (a slow device, a FIFO), as sync_descriptor.
+int open_descriptor(const std::string& path, int flags, unsigned mode = 0);
 /// close, whose EINTR on Linux still closes the descriptor (close(2): retrying could close
 /// another thread's new descriptor), so it counts as closed.
 bool close_descriptor(int fd);

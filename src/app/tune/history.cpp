@@ -94,7 +94,7 @@ void HistoryFile::resume(const HistoryMark& mark) {
     throw OutputError(path_ + ": " + why + "; run without --resume to start over");
   };
   // O_NOFOLLOW: the file this search wrote, not whatever a link put in its place.
-  const int fd = ::open(path_.c_str(), O_RDWR | O_CLOEXEC | O_NOFOLLOW);
+  const int fd = open_descriptor(path_, O_RDWR | O_CLOEXEC | O_NOFOLLOW);
   if (fd < 0) fail("cannot open the history the checkpoint continues (" + errno_text() + ")");
   mark_ = {0, 0, kFnvOffset};
   std::string buf(1 << 16, '\0');
@@ -127,9 +127,7 @@ void HistoryFile::resume(const HistoryMark& mark) {
 }
 
 void HistoryFile::append(const std::string& rows) {
-  int fd;  // an interrupted open tried again, as the atomic writer's
-  do fd = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC | O_NOFOLLOW);
-  while (fd < 0 && errno == EINTR);
+  const int fd = open_descriptor(path_, O_WRONLY | O_APPEND | O_CLOEXEC | O_NOFOLLOW);
   if (fd < 0) throw OutputError(path_ + ": cannot append (" + errno_text() + ")");
   size_t done = 0;
   while (done < rows.size()) {
